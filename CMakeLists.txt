@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(vellum VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VELLUM_WERROR "Treat warnings as errors (CI)" OFF)
+option(VELLUM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VELLUM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VELLUM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VELLUM_BUILD_EXAMPLES "Build the examples" ON)
+
+include(cmake/vellum_warnings.cmake)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+if(VELLUM_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Modules, in dependency order (DESIGN.md §1).
+add_subdirectory(base)
+add_subdirectory(vector)
+add_subdirectory(fill)
+add_subdirectory(image)
+add_subdirectory(scene)
+add_subdirectory(cairo_ref)
+add_subdirectory(gl_backend)
+add_subdirectory(svg)
+add_subdirectory(cli)
+
+if(VELLUM_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
+if(VELLUM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(VELLUM_BUILD_BENCH)
+    find_package(benchmark REQUIRED)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/illustration.cpp)
+    add_executable(illustration illustration.cpp)
+    target_link_libraries(illustration PRIVATE vellum::scene vellum::cairo_ref vellum::image)
+    vellum_target_defaults(illustration)
+endif()

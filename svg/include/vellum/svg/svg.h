@@ -1,0 +1,44 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vellum/base/result.h"
+#include "vellum/scene/scene.h"
+
+namespace vellum {
+
+/// A position in a document, 1-based. 0 means unknown.
+struct SourcePos {
+    int line = 0;
+    int column = 0;
+};
+
+/// A note about a valid document feature that was not rendered (or rendered partly).
+struct Diagnostic {
+    SourcePos pos;
+    std::string message;
+};
+
+/// How a document is read.
+struct SvgOptions {
+    /// The name used in messages ("FILE:LINE:COL: ..."). Default: "<stdin>".
+    std::string filename = "<stdin>";
+};
+
+/// A parsed document: the scene and what could not be rendered.
+struct SvgDocument {
+    Scene scene;
+    std::vector<Diagnostic> diagnostics;
+};
+
+/// Parses an SVG document. Malformed XML or a malformed root element is an error whose
+/// message reads "FILE:LINE:COL: what". Unsupported elements and bad attribute values that
+/// SVG says to ignore become diagnostics, and the rest renders.
+Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options = {});
+
+/// Reads and parses a file ("-" reads stdin).
+Result<SvgDocument> load_svg(const std::string& path, SvgOptions options = {});
+
+}  // namespace vellum

@@ -1,0 +1,17 @@
+#pragma once
+
+#include "vellum/vector/path.h"
+
+namespace vellum {
+
+/// The winding number of `path` around p: the signed count of crossings of a ray from p, with
+/// curves evaluated exactly (cubic and quadratic roots, not flattened) and every subpath treated
+/// as closed. Points exactly on the boundary may count either way.
+int winding_number(const Path& path, Point p);
+
+/// True when p is inside `path` under `rule`.
+inline bool contains(const Path& path, Point p, FillRule rule) {
+    return is_inside(winding_number(path, p), rule);
+}
+
+}  // namespace vellum
