@@ -14,14 +14,16 @@ Pixmap::Pixmap(int width, int height)
 
 std::span<Rgba8> Pixmap::row(int y) {
     assert(y >= 0 && y < height_);
-    return std::span<Rgba8>(pixels_).subspan(static_cast<std::size_t>(y) * width_,
-                                             static_cast<std::size_t>(width_));
+    return std::span<Rgba8>(pixels_).subspan(
+        static_cast<std::size_t>(y) * static_cast<std::size_t>(width_),
+        static_cast<std::size_t>(width_));
 }
 
 std::span<const Rgba8> Pixmap::row(int y) const {
     assert(y >= 0 && y < height_);
-    return std::span<const Rgba8>(pixels_).subspan(static_cast<std::size_t>(y) * width_,
-                                                   static_cast<std::size_t>(width_));
+    return std::span<const Rgba8>(pixels_).subspan(
+        static_cast<std::size_t>(y) * static_cast<std::size_t>(width_),
+        static_cast<std::size_t>(width_));
 }
 
 Rgba8& Pixmap::at(int x, int y) {
