@@ -6,7 +6,7 @@ function(vellum_bench name)
     vellum_target_defaults(${name})
 endfunction()
 
-foreach(program vector_bench render_bench)
+foreach(program vector_bench render_bench text_bench)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}.cmake)
         include(${CMAKE_CURRENT_SOURCE_DIR}/${program}.cmake)
     endif()

@@ -1,2 +1,324 @@
-// placeholder: being written
-int main() { return 0; }
+// The vellum executable: `render` and `compare`, exactly the contract of DESIGN.md §6.
+// Exit codes: 0 success, 1 bad input (nothing written), 2 bad usage.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vellum/cairo_ref/cairo_renderer.h"
+#include "vellum/gl_backend/gl_renderer.h"
+#include "vellum/image/diff.h"
+#include "vellum/image/png.h"
+#include "vellum/svg/svg.h"
+
+namespace {
+
+using namespace vellum;
+
+// The largest output side the Cairo reference accepts (its image surfaces stop at 32767; 16384
+// keeps a full RGBA8 frame at 1 GiB). TODO(#3): the GL backend tiles larger outputs.
+constexpr int kMaxOutputSidePx = 16384;
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 1;
+constexpr int kExitUsage = 2;
+
+constexpr const char* kUsage =
+    "usage: vellum render INPUT -o OUTPUT.png [--backend gl|cairo] [--aa analytic|msaa|none]\n"
+    "                     [--gl-context osmesa|egl]\n"
+    "                     [--width PX | --height PX | --zoom F] [--background COLOR]\n"
+    "                     [--font-dir DIR]... [--skip-system-fonts] [--font-family NAME]\n"
+    "                     [--serif-family NAME] [--sans-serif-family NAME]\n"
+    "                     [--cursive-family NAME] [--fantasy-family NAME]\n"
+    "                     [--monospace-family NAME] [--verbose]\n"
+    "       vellum compare A.png B.png [--diff OUT.png] [--json]\n"
+    "       vellum --version | --help\n"
+    "\n"
+    "INPUT and OUTPUT may be '-' for stdin and stdout. Exit status: 0 success, 1 bad input\n"
+    "(no output is written), 2 bad usage.\n";
+
+int usage_error(const std::string& message) {
+    std::fprintf(stderr, "vellum: error: %s\nTry 'vellum --help' for usage.\n", message.c_str());
+    return kExitUsage;
+}
+
+int input_error(const std::string& message) {
+    std::fprintf(stderr, "vellum: error: %s\n", message.c_str());
+    return kExitBadInput;
+}
+
+// Text-related options are accepted and kept for the text issue; nothing reads them yet.
+struct FontOptions {
+    std::vector<std::string> font_dirs;
+    bool skip_system_fonts = false;
+    std::string default_family;
+    std::string serif_family;
+    std::string sans_serif_family;
+    std::string cursive_family;
+    std::string fantasy_family;
+    std::string monospace_family;
+};
+
+struct RenderArgs {
+    std::string input;
+    std::string output;
+    std::string backend = "gl";
+    GlContextKind gl_context = GlContextKind::kOsMesa;
+    Antialias antialias = Antialias::kAnalytic;
+    std::optional<int> width_px;
+    std::optional<int> height_px;
+    std::optional<double> zoom;
+    Color background = Color::transparent();
+    FontOptions fonts;
+    bool verbose = false;
+};
+
+std::optional<double> parse_double(const std::string& s) {
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<int> parse_positive_int(const std::string& s) {
+    const std::optional<double> v = parse_double(s);
+    if (!v || *v < 1.0 || *v > 1e9 || std::floor(*v) != *v) return std::nullopt;
+    return static_cast<int>(*v);
+}
+
+// Parses `render` arguments; returns an error message for bad usage.
+std::optional<std::string> parse_render_args(const std::vector<std::string>& argv,
+                                             RenderArgs& args) {
+    bool have_input = false;
+    bool have_output = false;
+    int size_options = 0;
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+        const std::string& a = argv[i];
+        auto value = [&](std::string& out) -> bool {
+            if (i + 1 >= argv.size()) return false;
+            out = argv[++i];
+            return true;
+        };
+        std::string v;
+        if (a == "-o" || a == "--output") {
+            if (!value(v)) return "missing value for " + a;
+            args.output = v;
+            have_output = true;
+        } else if (a == "--backend") {
+            if (!value(v)) return "missing value for --backend";
+            if (v != "gl" && v != "cairo") return "unknown backend '" + v + "' (gl or cairo)";
+            args.backend = v;
+        } else if (a == "--gl-context") {
+            if (!value(v)) return "missing value for --gl-context";
+            if (v == "osmesa") {
+                args.gl_context = GlContextKind::kOsMesa;
+            } else if (v == "egl") {
+                args.gl_context = GlContextKind::kEgl;
+            } else {
+                return "unknown GL context '" + v + "' (osmesa or egl)";
+            }
+        } else if (a == "--aa") {
+            if (!value(v)) return "missing value for --aa";
+            if (v == "analytic") {
+                args.antialias = Antialias::kAnalytic;
+            } else if (v == "msaa") {
+                args.antialias = Antialias::kMsaa;
+            } else if (v == "none") {
+                args.antialias = Antialias::kNone;
+            } else {
+                return "unknown antialiasing mode '" + v + "' (analytic, msaa or none)";
+            }
+        } else if (a == "--width" || a == "--height") {
+            if (!value(v)) return "missing value for " + a;
+            const std::optional<int> px = parse_positive_int(v);
+            if (!px) return "invalid " + a + " '" + v + "' (a whole number of pixels >= 1)";
+            (a == "--width" ? args.width_px : args.height_px) = *px;
+            ++size_options;
+        } else if (a == "--zoom") {
+            if (!value(v)) return "missing value for --zoom";
+            const std::optional<double> z = parse_double(v);
+            if (!z || !(*z > 0.0)) return "invalid --zoom '" + v + "' (a number > 0)";
+            args.zoom = *z;
+            ++size_options;
+        } else if (a == "--background") {
+            if (!value(v)) return "missing value for --background";
+            const std::optional<Color> c = parse_svg_color(v);
+            if (!c) return "invalid --background colour '" + v + "'";
+            args.background = *c;
+        } else if (a == "--font-dir") {
+            if (!value(v)) return "missing value for --font-dir";
+            args.fonts.font_dirs.push_back(v);
+        } else if (a == "--skip-system-fonts") {
+            args.fonts.skip_system_fonts = true;
+        } else if (a == "--font-family" || a == "--serif-family" || a == "--sans-serif-family" ||
+                   a == "--cursive-family" || a == "--fantasy-family" ||
+                   a == "--monospace-family") {
+            if (!value(v)) return "missing value for " + a;
+            std::string& target = a == "--font-family"         ? args.fonts.default_family
+                                  : a == "--serif-family"      ? args.fonts.serif_family
+                                  : a == "--sans-serif-family" ? args.fonts.sans_serif_family
+                                  : a == "--cursive-family"    ? args.fonts.cursive_family
+                                  : a == "--fantasy-family"    ? args.fonts.fantasy_family
+                                                               : args.fonts.monospace_family;
+            target = v;
+        } else if (a == "--verbose" || a == "-v") {
+            args.verbose = true;
+        } else if (a.size() > 1 && a[0] == '-') {
+            return "unknown option '" + a + "'";
+        } else if (!have_input) {
+            args.input = a;
+            have_input = true;
+        } else {
+            return "unexpected argument '" + a + "'";
+        }
+    }
+    if (!have_input) return std::string("missing INPUT");
+    if (!have_output) return std::string("missing -o OUTPUT.png");
+    if (size_options > 1) return std::string("--width, --height and --zoom are exclusive");
+    return std::nullopt;
+}
+
+int run_render(const std::vector<std::string>& argv) {
+    RenderArgs args;
+    if (const std::optional<std::string> err = parse_render_args(argv, args)) {
+        return usage_error(*err);
+    }
+    SvgOptions svg_options;
+    svg_options.filename = args.input == "-" ? "<stdin>" : args.input;
+    Result<SvgDocument> doc = load_svg(args.input, svg_options);
+    if (!doc) return input_error(doc.error().message);
+    if (args.verbose) {
+        for (const Diagnostic& d : doc->diagnostics) {
+            std::fprintf(stderr, "vellum: warning: %s:%d:%d: %s\n", svg_options.filename.c_str(),
+                         d.pos.line, d.pos.column, d.message.c_str());
+        }
+    }
+    const Scene& scene = doc->scene;
+    const double w = scene.width;
+    const double h = scene.height;
+    if (!(w > 0.0) || !(h > 0.0)) return input_error(svg_options.filename + ": empty document");
+    // The output size: --width keeps the aspect with the height rounded (resvg's harness);
+    // otherwise the document size, rounded up so nothing is cut.
+    double out_w = std::ceil(w);
+    double out_h = std::ceil(h);
+    if (args.width_px) {
+        out_w = *args.width_px;
+        out_h = std::max(1.0, std::round(*args.width_px * h / w));
+    } else if (args.height_px) {
+        out_h = *args.height_px;
+        out_w = std::max(1.0, std::round(*args.height_px * w / h));
+    } else if (args.zoom) {
+        out_w = std::max(1.0, std::round(w * *args.zoom));
+        out_h = std::max(1.0, std::round(h * *args.zoom));
+    }
+    if (out_w > kMaxOutputSidePx || out_h > kMaxOutputSidePx) {
+        return input_error(svg_options.filename + ": output size " +
+                           std::to_string(static_cast<long long>(out_w)) + "x" +
+                           std::to_string(static_cast<long long>(out_h)) + " exceeds the " +
+                           std::to_string(kMaxOutputSidePx) + " px limit per side");
+    }
+    RenderOptions options;
+    options.width_px = static_cast<int>(out_w);
+    options.height_px = static_cast<int>(out_h);
+    options.view = Transform::scale(out_w / w, out_h / h);
+    options.background = args.background;
+    options.antialias = args.antialias;
+
+    std::unique_ptr<Renderer> renderer;
+    if (args.backend == "cairo") {
+        renderer = std::make_unique<CairoRenderer>();
+    } else {
+        Result<std::unique_ptr<GlRenderer>> gl = GlRenderer::create(args.gl_context);
+        if (!gl) return input_error("GL backend: " + gl.error().message);
+        renderer = std::move(gl.value());
+    }
+    Result<Pixmap> pixmap = renderer->render(scene, options);
+    if (!pixmap) return input_error(pixmap.error().message);
+    if (const Status st = write_png(*pixmap, args.output); !st) {
+        return input_error(st.error().message);
+    }
+    return kExitOk;
+}
+
+int run_compare(const std::vector<std::string>& argv) {
+    std::vector<std::string> files;
+    std::optional<std::string> diff_path;
+    bool json = false;
+    for (std::size_t i = 0; i < argv.size(); ++i) {
+        const std::string& a = argv[i];
+        if (a == "--diff") {
+            if (i + 1 >= argv.size()) return usage_error("missing value for --diff");
+            diff_path = argv[++i];
+        } else if (a == "--json") {
+            json = true;
+        } else if (a.size() > 1 && a[0] == '-') {
+            return usage_error("unknown option '" + a + "'");
+        } else {
+            files.push_back(a);
+        }
+    }
+    if (files.size() != 2) return usage_error("compare needs exactly two PNG files");
+    Result<Pixmap> a = read_png(files[0]);
+    if (!a) return input_error(a.error().message);
+    Result<Pixmap> b = read_png(files[1]);
+    if (!b) return input_error(b.error().message);
+    const DiffStats s = compare_images(*a, *b);
+    if (diff_path) {
+        if (const Status st = write_png(diff_image(*a, *b), *diff_path); !st) {
+            return input_error(st.error().message);
+        }
+    }
+    // PSNR is +inf for identical images; JSON has no infinity, so it becomes null there.
+    const bool finite_psnr = std::isfinite(s.psnr_db);
+    if (json) {
+        std::printf(
+            "{\"max_channel_diff\": %d, \"mean_abs_diff\": %.6f, \"pixels_over_threshold\": "
+            "%lld, \"percent_over\": %.6f, \"psnr_db\": %s, \"edge_pixels_over\": %lld, "
+            "\"interior_pixels_over\": %lld, \"pixel_count\": %lld}\n",
+            s.max_channel_diff, s.mean_abs_diff, static_cast<long long>(s.pixels_over_threshold),
+            s.percent_over(), finite_psnr ? std::to_string(s.psnr_db).c_str() : "null",
+            static_cast<long long>(s.edge_pixels_over),
+            static_cast<long long>(s.interior_pixels_over), static_cast<long long>(s.pixel_count));
+    } else {
+        std::printf(
+            "max_channel_diff=%d mean_abs_diff=%.6f pixels_over_threshold=%lld "
+            "percent_over=%.6f psnr_db=%s edge_pixels_over=%lld interior_pixels_over=%lld "
+            "pixel_count=%lld\n",
+            s.max_channel_diff, s.mean_abs_diff, static_cast<long long>(s.pixels_over_threshold),
+            s.percent_over(), finite_psnr ? std::to_string(s.psnr_db).c_str() : "inf",
+            static_cast<long long>(s.edge_pixels_over),
+            static_cast<long long>(s.interior_pixels_over), static_cast<long long>(s.pixel_count));
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) return usage_error("missing command");
+    const std::string& command = args[0];
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::fputs(kUsage, stdout);
+        return kExitOk;
+    }
+    if (command == "--version") {
+        std::printf("vellum %s\n", VELLUM_VERSION);
+        return kExitOk;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    for (const std::string& a : rest) {
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return kExitOk;
+        }
+    }
+    if (command == "render") return run_render(rest);
+    if (command == "compare") return run_compare(rest);
+    return usage_error("unknown command '" + command + "'");
+}

@@ -1,6 +1,17 @@
-# The OpenGL stencil-then-cover backend (issue #3): OSMesa by default, EGL on GPUs.
+# The OpenGL stencil-then-cover backend (issue #3): OSMesa by default, EGL on GPUs. GL entry
+# points are loaded at run time (src/gl_api.cpp), so nothing links libGL.
 vellum_module(gl_backend
     SOURCES
+        src/gl_api.cpp
+        src/gl_context.cpp
+        src/gl_plan.cpp
         src/gl_renderer.cpp
     PUBLIC_DEPS vellum::scene
-    PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::EGL)
+    PRIVATE_DEPS vellum::vector PkgConfig::OSMESA PkgConfig::EGL)
+
+# The private headers, for tests that reach the planner (STYLE.md: internals through an
+# internal interface target, not by making them public).
+add_library(vellum_gl_backend_internal INTERFACE)
+add_library(vellum::gl_backend_internal ALIAS vellum_gl_backend_internal)
+target_include_directories(vellum_gl_backend_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vellum_gl_backend_internal INTERFACE vellum_gl_backend)

@@ -1,7 +1,17 @@
 # SVG subset → Scene, with diagnostics (issue #2 first subset; #6 the rest).
 vellum_module(svg
     SOURCES
+        src/color_parser.cpp
+        src/number_parser.cpp
         src/path_data.cpp
+        src/style.cpp
         src/svg.cpp
     PUBLIC_DEPS vellum::scene
     PRIVATE_DEPS PkgConfig::LIBXML2)
+
+# Tests reach the private value parsers (colours, lengths, transforms) through this target
+# (STYLE.md: internals through an internal interface target, not by making them public).
+add_library(vellum_svg_internal INTERFACE)
+add_library(vellum::svg_internal ALIAS vellum_svg_internal)
+target_include_directories(vellum_svg_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vellum_svg_internal INTERFACE vellum_svg)

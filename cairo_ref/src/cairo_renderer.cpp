@@ -1,1 +1,331 @@
-// placeholder: being written
+// The Cairo reference renderer (DESIGN.md §4): a Scene walked into Cairo calls, with every
+// graphics-state parameter set before each fill and stroke so no Cairo default leaks in.
+
+#include "vellum/cairo_ref/cairo_renderer.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+namespace vellum {
+namespace {
+
+// Cairo's image surfaces are limited to 32767 pixels a side (its fixed-point range).
+constexpr int kCairoMaxSide = 32767;
+// Deeper nesting than this is refused rather than risking the stack; SVG documents from
+// libxml2 are capped at 256 levels already.
+constexpr int kMaxGroupDepth = 1024;
+
+struct SurfaceDeleter {
+    void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+    void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+Error cairo_failure(cairo_status_t status, const std::string& what) {
+    const ErrorCode code = status == CAIRO_STATUS_NO_MEMORY || status == CAIRO_STATUS_INVALID_SIZE
+                               ? ErrorCode::kLimit
+                               : ErrorCode::kInvalid;
+    return make_error(code, "cairo: " + what + ": " + cairo_status_to_string(status));
+}
+
+// Local rather than Transform::is_finite so the reference leans on as little of vector/ as
+// it can.
+bool is_finite(const Transform& t) {
+    return std::isfinite(t.a()) && std::isfinite(t.b()) && std::isfinite(t.c()) &&
+           std::isfinite(t.d()) && std::isfinite(t.e()) && std::isfinite(t.f());
+}
+
+cairo_matrix_t to_cairo(const Transform& t) {
+    cairo_matrix_t m;
+    cairo_matrix_init(&m, t.a(), t.b(), t.c(), t.d(), t.e(), t.f());
+    return m;
+}
+
+// SVG's dash normalisation (the contract of normalize_dashes in vector/dash.h), kept here as
+// well so the reference does not depend on the code it checks: odd arrays repeat once; empty,
+// negative, non-finite or zero-sum arrays mean solid (Cairo would enter an error state on
+// negative values or a zero sum).
+std::vector<double> normalized_dashes(const std::vector<float>& dashes) {
+    std::vector<double> out;
+    double sum = 0.0;
+    for (float d : dashes) {
+        if (!std::isfinite(d) || d < 0.0f) return {};
+        sum += static_cast<double>(d);
+    }
+    if (!(sum > 0.0) || !std::isfinite(sum)) return {};
+    const std::size_t repeat = dashes.size() % 2 == 1 ? 2 : 1;
+    for (std::size_t r = 0; r < repeat; ++r) {
+        for (float d : dashes) out.push_back(static_cast<double>(d));
+    }
+    return out;
+}
+
+cairo_line_join_t to_cairo(LineJoin join) {
+    switch (join) {
+        case LineJoin::kMiter:
+            return CAIRO_LINE_JOIN_MITER;
+        case LineJoin::kRound:
+            return CAIRO_LINE_JOIN_ROUND;
+        case LineJoin::kBevel:
+            return CAIRO_LINE_JOIN_BEVEL;
+    }
+    return CAIRO_LINE_JOIN_MITER;
+}
+
+cairo_line_cap_t to_cairo(LineCap cap) {
+    switch (cap) {
+        case LineCap::kButt:
+            return CAIRO_LINE_CAP_BUTT;
+        case LineCap::kRound:
+            return CAIRO_LINE_CAP_ROUND;
+        case LineCap::kSquare:
+            return CAIRO_LINE_CAP_SQUARE;
+    }
+    return CAIRO_LINE_CAP_BUTT;
+}
+
+cairo_fill_rule_t to_cairo(FillRule rule) {
+    return rule == FillRule::kEvenOdd ? CAIRO_FILL_RULE_EVEN_ODD : CAIRO_FILL_RULE_WINDING;
+}
+
+// Cairo's image backend rasterises GRAY, GOOD and BEST with the same exact-area scan
+// converter (256 × 15 sub-pixel grid, exact for pixel-aligned boxes), its best coverage; GRAY
+// is named rather than DEFAULT so no default is relied on. Cairo has no MSAA, so kMsaa maps to
+// the same. kNone is Cairo's mono converter: a pixel is in when its centre is.
+cairo_antialias_t to_cairo(Antialias aa) {
+    return aa == Antialias::kNone ? CAIRO_ANTIALIAS_NONE : CAIRO_ANTIALIAS_GRAY;
+}
+
+// Sets the source colour: a solid paint's straight colour with its alpha times `opacity`.
+void set_paint(cairo_t* cr, const Paint& paint, float opacity) {
+    std::visit(
+        [&](const auto& p) {
+            using T = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<T, SolidPaint>) {
+                const Color c = p.color.with_opacity(opacity);
+                cairo_set_source_rgba(cr, static_cast<double>(c.r), static_cast<double>(c.g),
+                                      static_cast<double>(c.b), static_cast<double>(c.a));
+            }
+        },
+        paint);
+}
+
+// Appends `path` to Cairo's current path (in the current user space).
+void emit_path(cairo_t* cr, const Path& path) {
+    cairo_new_path(cr);
+    path.for_each_segment([&](Verb verb, std::span<const Point> pts) {
+        const auto x = [&](std::size_t i) { return static_cast<double>(pts[i].x); };
+        const auto y = [&](std::size_t i) { return static_cast<double>(pts[i].y); };
+        switch (verb) {
+            case Verb::kMove:
+                cairo_move_to(cr, x(0), y(0));
+                break;
+            case Verb::kLine:
+                cairo_line_to(cr, x(1), y(1));
+                break;
+            case Verb::kQuad: {
+                // Degree elevation, exact: c1 = p0 + 2/3 (c − p0), c2 = p1 + 2/3 (c − p1).
+                constexpr double k = 2.0 / 3.0;
+                cairo_curve_to(cr, x(0) + k * (x(1) - x(0)), y(0) + k * (y(1) - y(0)),
+                               x(2) + k * (x(1) - x(2)), y(2) + k * (y(1) - y(2)), x(2), y(2));
+                break;
+            }
+            case Verb::kCubic:
+                cairo_curve_to(cr, x(1), y(1), x(2), y(2), x(3), y(3));
+                break;
+            case Verb::kClose:
+                cairo_close_path(cr);
+                break;
+        }
+    });
+}
+
+class SceneWalker {
+  public:
+    SceneWalker(cairo_t* cr, const RenderOptions& options) : cr_(cr), options_(options) {
+        const float tol = options.approximation.tolerance_px;
+        // flatten.h: values below 1e-4 are raised to 1e-4; a NaN falls back to the default.
+        tolerance_px_ = std::isnan(tol) ? 0.1 : std::max(static_cast<double>(tol), 1e-4);
+    }
+
+    Status draw_group(const Group& group, int depth) {
+        if (depth > kMaxGroupDepth) {
+            return make_error(ErrorCode::kLimit,
+                              "cairo: groups nested deeper than " + std::to_string(kMaxGroupDepth));
+        }
+        // NaN opacity draws nothing, as opacity 0 does.
+        if (!(group.opacity > 0.0f)) return Ok{};
+        // A non-invertible transform (scale(0), NaN) renders nothing in SVG, and would put the
+        // Cairo context into a sticky INVALID_MATRIX error state, so it is checked first on
+        // the composed matrix.
+        cairo_matrix_t composed = to_cairo(group.transform);
+        cairo_matrix_t ctm;
+        cairo_get_matrix(cr_, &ctm);
+        cairo_matrix_multiply(&composed, &composed, &ctm);  // parent · child, as Cairo applies.
+        cairo_matrix_t probe = composed;
+        if (!is_finite(group.transform) || cairo_matrix_invert(&probe) != CAIRO_STATUS_SUCCESS) {
+            return Ok{};
+        }
+        cairo_save(cr_);
+        cairo_set_matrix(cr_, &composed);
+        const bool layer = group.needs_layer();
+        if (layer) cairo_push_group_with_content(cr_, CAIRO_CONTENT_COLOR_ALPHA);
+        Status status = Ok{};
+        for (const Node& node : group.children) {
+            if (const auto* shape = std::get_if<Shape>(&node.item)) {
+                draw_shape(*shape);
+            } else {
+                status = draw_group(std::get<Group>(node.item), depth + 1);
+            }
+            if (!status) break;
+        }
+        if (layer) {
+            // Isolated layer composited with the group's opacity (SVG group opacity).
+            cairo_pop_group_to_source(cr_);
+            cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
+            cairo_paint_with_alpha(cr_, static_cast<double>(group.opacity));
+        }
+        cairo_restore(cr_);
+        return status;
+    }
+
+  private:
+    void draw_shape(const Shape& shape) {
+        if (shape.path == nullptr || shape.path->empty()) return;
+        emit_path(cr_, *shape.path);
+        const cairo_antialias_t aa = to_cairo(options_.antialias);
+        if (shape.fill && shape.fill->opacity > 0.0f) {
+            cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
+            cairo_set_antialias(cr_, aa);
+            cairo_set_tolerance(cr_, tolerance_px_);
+            cairo_set_fill_rule(cr_, to_cairo(shape.fill->rule));
+            set_paint(cr_, shape.fill->paint, shape.fill->opacity);
+            cairo_fill_preserve(cr_);
+        }
+        if (shape.stroke && shape.stroke->opacity > 0.0f && shape.stroke->style.width > 0.0f &&
+            std::isfinite(shape.stroke->style.width)) {
+            const StrokeStyle& style = shape.stroke->style;
+            cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
+            cairo_set_antialias(cr_, aa);
+            cairo_set_tolerance(cr_, tolerance_px_);
+            // The stroke outline is filled nonzero inside Cairo whatever this says; set anyway.
+            cairo_set_fill_rule(cr_, CAIRO_FILL_RULE_WINDING);
+            // In user units under the current CTM, so a non-uniform scale distorts the pen.
+            cairo_set_line_width(cr_, static_cast<double>(style.width));
+            // Cairo's default is 10; SVG's (and StrokeStyle's) 4. Range [1, ∞).
+            const double miter = static_cast<double>(style.miter_limit);
+            cairo_set_miter_limit(cr_, std::isfinite(miter) ? std::max(miter, 1.0) : 4.0);
+            cairo_set_line_cap(cr_, to_cairo(style.cap));
+            cairo_set_line_join(cr_, to_cairo(style.join));
+            const std::vector<double> dashes = normalized_dashes(style.dashes);
+            if (dashes.empty()) {
+                cairo_set_dash(cr_, nullptr, 0, 0.0);
+            } else {
+                double period = 0.0;
+                for (double d : dashes) period += d;
+                // Wrap the offset into [0, period) ourselves (Cairo does too, but this keeps
+                // the semantics explicit and a non-finite offset harmless).
+                double offset = static_cast<double>(style.dash_offset);
+                offset = std::isfinite(offset) ? std::fmod(offset, period) : 0.0;
+                if (offset < 0.0) offset += period;
+                cairo_set_dash(cr_, dashes.data(), static_cast<int>(dashes.size()), offset);
+            }
+            set_paint(cr_, shape.stroke->paint, shape.stroke->opacity);
+            cairo_stroke_preserve(cr_);
+        }
+        cairo_new_path(cr_);
+    }
+
+    cairo_t* cr_;
+    const RenderOptions& options_;
+    double tolerance_px_ = 0.1;
+};
+
+// Cairo's ARGB32 is premultiplied, one native-endian 32-bit word per pixel (A in the top
+// byte); Pixmap is premultiplied bytes in R, G, B, A order.
+void copy_out(cairo_surface_t* surface, Pixmap& out) {
+    cairo_surface_flush(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(surface));
+    for (int y = 0; y < out.height(); ++y) {
+        const unsigned char* src = data + static_cast<std::size_t>(y) * stride;
+        std::span<Rgba8> row = out.row(y);
+        for (Rgba8& p : row) {
+            std::uint32_t word;
+            std::memcpy(&word, src, 4);
+            src += 4;
+            p = Rgba8{static_cast<std::uint8_t>(word >> 16), static_cast<std::uint8_t>(word >> 8),
+                      static_cast<std::uint8_t>(word), static_cast<std::uint8_t>(word >> 24)};
+        }
+    }
+}
+
+}  // namespace
+
+Result<Pixmap> CairoRenderer::render(const Scene& scene, const RenderOptions& options) {
+    const int w = options.width_px;
+    const int h = options.height_px;
+    if (w < 1 || h < 1) {
+        return make_error(ErrorCode::kInvalid, "cairo: output size " + std::to_string(w) + "x" +
+                                                   std::to_string(h) + " is empty");
+    }
+    if (w > kCairoMaxSide || h > kCairoMaxSide) {
+        return make_error(ErrorCode::kLimit, "cairo: output size " + std::to_string(w) + "x" +
+                                                 std::to_string(h) +
+                                                 " exceeds Cairo's 32767 px limit");
+    }
+    if (!is_finite(options.view)) {
+        return make_error(ErrorCode::kInvalid, "cairo: the view transform is not finite");
+    }
+    SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
+    if (cairo_status_t s = cairo_surface_status(surface.get()); s != CAIRO_STATUS_SUCCESS) {
+        return cairo_failure(
+            s, "creating a " + std::to_string(w) + "x" + std::to_string(h) + " surface");
+    }
+    ContextPtr context(cairo_create(surface.get()));
+    cairo_t* cr = context.get();
+    if (cairo_status_t s = cairo_status(cr); s != CAIRO_STATUS_SUCCESS) {
+        return cairo_failure(s, "creating a context");
+    }
+
+    // Background: SOURCE replaces the surface's pixels, even with a transparent colour.
+    const Color bg = options.background;
+    cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+    cairo_set_source_rgba(cr, static_cast<double>(bg.r), static_cast<double>(bg.g),
+                          static_cast<double>(bg.b), static_cast<double>(bg.a));
+    cairo_paint(cr);
+
+    // The view is the root of the transform chain: device = view · root · … · shape. A
+    // singular view maps everything onto a line, so only the background shows.
+    cairo_matrix_t view = to_cairo(options.view);
+    cairo_matrix_t view_inverse = view;
+    if (cairo_matrix_invert(&view_inverse) != CAIRO_STATUS_SUCCESS) {
+        Pixmap out(w, h);
+        copy_out(surface.get(), out);
+        return out;
+    }
+    cairo_set_matrix(cr, &view);
+    SceneWalker walker(cr, options);
+    if (Status s = walker.draw_group(scene.root, 0); !s) return s.error();
+    if (cairo_status_t s = cairo_status(cr); s != CAIRO_STATUS_SUCCESS) {
+        return cairo_failure(s, "rendering");
+    }
+    Pixmap out(w, h);
+    copy_out(surface.get(), out);
+    return out;
+}
+
+const char* cairo_version_string() { return ::cairo_version_string(); }
+
+}  // namespace vellum

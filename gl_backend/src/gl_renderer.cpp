@@ -1,14 +1,632 @@
-// placeholder: being written (issue #3)
+// The GL half of the stencil-then-cover renderer (DESIGN.md §3): GL objects, state, the
+// execution of a Plan (gl_plan.h) and readback. The approach follows NV_path_rendering and
+// NanoVG's stencil-then-cover (ideas only); the analytic mask is described in gl_plan.cpp and
+// gl_shaders.h.
 #include "vellum/gl_backend/gl_renderer.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "gl_api.h"
+#include "gl_context.h"
+#include "gl_plan.h"
+#include "gl_shaders.h"
+#include "vellum/image/png.h"
+
 namespace vellum {
-struct GlRenderer::Impl {};
+namespace {
+
+using gl::Api;
+
+// One owned GL object of any kind, deleted through the loaded table (RAII, move-only).
+class Object {
+  public:
+    enum class Kind : std::uint8_t {
+        kNone,
+        kTexture,
+        kRenderbuffer,
+        kFramebuffer,
+        kBuffer,
+        kVertexArray,
+        kProgram,
+        kShader
+    };
+    Object() = default;
+    Object(const Api* api, Kind kind, GLuint id) : api_(api), kind_(kind), id_(id) {}
+    Object(Object&& o) noexcept : api_(o.api_), kind_(o.kind_), id_(std::exchange(o.id_, 0)) {}
+    Object& operator=(Object&& o) noexcept {
+        if (this != &o) {
+            reset();
+            api_ = o.api_;
+            kind_ = o.kind_;
+            id_ = std::exchange(o.id_, 0);
+        }
+        return *this;
+    }
+    Object(const Object&) = delete;
+    Object& operator=(const Object&) = delete;
+    ~Object() { reset(); }
+
+    GLuint id() const { return id_; }
+
+    void reset() {
+        if (id_ == 0 || api_ == nullptr) return;
+        switch (kind_) {
+            case Kind::kTexture:
+                api_->DeleteTextures(1, &id_);
+                break;
+            case Kind::kRenderbuffer:
+                api_->DeleteRenderbuffers(1, &id_);
+                break;
+            case Kind::kFramebuffer:
+                api_->DeleteFramebuffers(1, &id_);
+                break;
+            case Kind::kBuffer:
+                api_->DeleteBuffers(1, &id_);
+                break;
+            case Kind::kVertexArray:
+                api_->DeleteVertexArrays(1, &id_);
+                break;
+            case Kind::kProgram:
+                api_->DeleteProgram(id_);
+                break;
+            case Kind::kShader:
+                api_->DeleteShader(id_);
+                break;
+            case Kind::kNone:
+                break;
+        }
+        id_ = 0;
+    }
+
+  private:
+    const Api* api_ = nullptr;
+    Kind kind_ = Kind::kNone;
+    GLuint id_ = 0;
+};
+
+Object make_texture(const Api& api, int width, int height, GLint internal_format, GLenum format,
+                    GLenum type) {
+    GLuint id = 0;
+    api.GenTextures(1, &id);
+    api.BindTexture(GL_TEXTURE_2D, id);
+    // Read only with texelFetch; nearest filtering keeps the texture complete without mips.
+    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    api.TexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
+    api.BindTexture(GL_TEXTURE_2D, 0);
+    return Object(&api, Object::Kind::kTexture, id);
+}
+
+Object make_renderbuffer(const Api& api, int width, int height, int samples, GLenum format) {
+    GLuint id = 0;
+    api.GenRenderbuffers(1, &id);
+    api.BindRenderbuffer(GL_RENDERBUFFER, id);
+    if (samples > 1) {
+        api.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+    } else {
+        api.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+    }
+    api.BindRenderbuffer(GL_RENDERBUFFER, 0);
+    return Object(&api, Object::Kind::kRenderbuffer, id);
+}
+
+Object make_framebuffer(const Api& api) {
+    GLuint id = 0;
+    api.GenFramebuffers(1, &id);
+    return Object(&api, Object::Kind::kFramebuffer, id);
+}
+
+// A colour target (the output or a layer): single-sampled texture, or a multisampled
+// renderbuffer plus a resolve texture; with a stencil in the stencil modes.
+struct Target {
+    Object fbo, color_ms, stencil, texture, resolve_fbo;
+    int samples = 1;
+
+    GLuint read_fbo() const { return samples > 1 ? resolve_fbo.id() : fbo.id(); }
+
+    void resolve(const Api& api, int width, int height) const {
+        if (samples <= 1) return;
+        api.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo.id());
+        api.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo.id());
+        api.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                            GL_NEAREST);
+    }
+};
+
+Status check_framebuffer(const Api& api, const char* what) {
+    const GLenum status = api.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        return make_error(ErrorCode::kGl, std::string("incomplete framebuffer for ") + what);
+    }
+    return Ok{};
+}
+
+Result<Target> make_target(const Api& api, int width, int height, int samples, bool with_stencil) {
+    Target t;
+    t.samples = samples;
+    t.fbo = make_framebuffer(api);
+    t.texture = make_texture(api, width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+    api.BindFramebuffer(GL_FRAMEBUFFER, t.fbo.id());
+    if (samples > 1) {
+        t.color_ms = make_renderbuffer(api, width, height, samples, GL_RGBA8);
+        api.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                    t.color_ms.id());
+    } else {
+        api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                 t.texture.id(), 0);
+    }
+    if (with_stencil) {
+        t.stencil = make_renderbuffer(api, width, height, samples, GL_DEPTH24_STENCIL8);
+        api.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                    t.stencil.id());
+    }
+    if (Status s = check_framebuffer(api, "a colour target"); !s) return s.error();
+    if (samples > 1) {
+        t.resolve_fbo = make_framebuffer(api);
+        api.BindFramebuffer(GL_FRAMEBUFFER, t.resolve_fbo.id());
+        api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                 t.texture.id(), 0);
+        if (Status s = check_framebuffer(api, "a resolve target"); !s) return s.error();
+    }
+    return t;
+}
+
+// Stencil settings, one row per use; every stencil state in the renderer comes from here.
+struct StencilSetting {
+    GLenum func;
+    GLuint func_mask;
+    GLenum front_pass;
+    GLenum back_pass;
+    GLuint write_mask;
+};
+enum class StencilUse : std::uint8_t { kOff, kNonZero, kEvenOdd, kCover };
+constexpr StencilSetting kStencilSettings[] = {
+    // kOff: unused (stencil test disabled).
+    {GL_ALWAYS, 0x00, GL_KEEP, GL_KEEP, 0x00},
+    // kNonZero: +1 on front faces, −1 on back faces, wrapping so draw order cannot saturate;
+    // only the low 7 bits (bit 7 is the clip bit), so windings count modulo 128.
+    {GL_ALWAYS, 0x00, GL_INCR_WRAP, GL_DECR_WRAP, 0x7F},
+    // kEvenOdd: only parity matters, so each covering triangle flips bit 0.
+    {GL_ALWAYS, 0x00, GL_INVERT, GL_INVERT, 0x01},
+    // kCover: paint where the winding bits are ≠ 0 and zero them as it passes, leaving the
+    // stencil clean for the next batch without a clear.
+    {GL_NOTEQUAL, 0x7F, GL_ZERO, GL_ZERO, 0x7F},
+};
+
+enum class Blend : std::uint8_t { kOff, kAdd, kPremul };
+
+// A small state cache: only changes reach GL (each llvmpipe state change costs CPU time).
+// Every field starts unknown (-1), so the first use of each always reaches GL.
+class StateCache {
+  public:
+    explicit StateCache(const Api& api) : api_(api) {}
+
+    /// Forgets everything, after GL state was changed behind the cache's back.
+    void invalidate() {
+        fbo_ = -1;
+        blend_ = stencil_ = color_write_ = -1;
+        textures_[0] = textures_[1] = textures_[2] = -1;
+    }
+
+    void framebuffer(GLuint fbo) {
+        if (fbo_ == static_cast<std::int64_t>(fbo)) return;
+        api_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+        fbo_ = fbo;
+    }
+
+    void blend(Blend b) {
+        if (blend_ == static_cast<int>(b)) return;
+        if (b == Blend::kOff) {
+            api_.Disable(GL_BLEND);
+        } else {
+            api_.Enable(GL_BLEND);
+            // Premultiplied source-over; kAdd sums signed areas in the float mask.
+            api_.BlendFunc(GL_ONE, b == Blend::kAdd ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
+        }
+        blend_ = static_cast<int>(b);
+    }
+
+    void stencil(StencilUse use) {
+        if (stencil_ == static_cast<int>(use)) return;
+        if (use == StencilUse::kOff) {
+            api_.Disable(GL_STENCIL_TEST);
+        } else {
+            const StencilSetting& s = kStencilSettings[static_cast<int>(use)];
+            api_.Enable(GL_STENCIL_TEST);
+            api_.StencilFunc(s.func, 0, s.func_mask);
+            api_.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, s.front_pass);
+            api_.StencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, s.back_pass);
+            api_.StencilMask(s.write_mask);
+        }
+        stencil_ = static_cast<int>(use);
+    }
+
+    void color_write(bool on) {
+        if (color_write_ == static_cast<int>(on)) return;
+        const GLboolean v = on ? GL_TRUE : GL_FALSE;
+        api_.ColorMask(v, v, v, v);
+        color_write_ = static_cast<int>(on);
+    }
+
+    void texture(int unit, GLuint id) {
+        std::int64_t& bound = textures_[unit];
+        if (bound == static_cast<std::int64_t>(id)) return;
+        api_.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        api_.BindTexture(GL_TEXTURE_2D, id);
+        bound = id;
+    }
+
+  private:
+    const Api& api_;
+    std::int64_t fbo_ = -1;
+    int blend_ = -1;
+    int stencil_ = -1;
+    int color_write_ = -1;
+    std::int64_t textures_[3] = {-1, -1, -1};
+};
+
+}  // namespace
+
+struct GlRenderer::Impl {
+    std::unique_ptr<gl::Context> context;
+    Api api;
+    Object program, vao, vbo;
+    GLint size_location = -1;
+    int max_samples = 1;
+    int max_size = 0;
+    std::string description;
+
+    // Targets, kept between frames of the same size and mode.
+    int width = 0, height = 0;
+    Antialias aa = Antialias::kAnalytic;
+    std::vector<Target> targets;  // [0] the output, [d] the layer at depth d
+    Object mask_texture, mask_fbo;
+    Object atlas_texture;  // CPU-accumulated masks (gl::AtlasPage), R32F
+    int atlas_width = 0, atlas_height = 0;
+    gl::Plan plan;
+    gl::PlanConfig plan_config;
+
+    Result<GLuint> compile(GLenum type, const char* source, Object& out) {
+        const GLuint id = api.CreateShader(type);
+        out = Object(&api, Object::Kind::kShader, id);
+        api.ShaderSource(id, 1, &source, nullptr);
+        api.CompileShader(id);
+        GLint ok = 0;
+        api.GetShaderiv(id, GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            char log[2048] = {};
+            api.GetShaderInfoLog(id, sizeof log, nullptr, log);
+            return make_error(ErrorCode::kGl, std::string("shader compile failed: ") + log);
+        }
+        return id;
+    }
+
+    Status init() {
+        if (Status s = context->make_current(); !s) return s;
+        if (std::string missing = gl::load_api(context->get_proc(), api); !missing.empty()) {
+            return make_error(ErrorCode::kGl, "GL entry point missing: " + missing);
+        }
+        const auto* renderer = reinterpret_cast<const char*>(api.GetString(GL_RENDERER));
+        const auto* version = reinterpret_cast<const char*>(api.GetString(GL_VERSION));
+        description = std::string(renderer != nullptr ? renderer : "?") + ", " +
+                      (version != nullptr ? version : "?");
+        api.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        // GPUs report up to 32; 16 is plenty for edges and bounds memory.
+        max_samples = std::clamp(max_samples, 1, 16);
+        GLint rb = 0, tex = 0;
+        api.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &rb);
+        api.GetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
+        max_size = std::min(rb, tex);
+        // On software GL every footprint vertex and fragment is CPU work: accumulating the
+        // analytic mask on the CPU directly is several times cheaper there (render_bench).
+        const bool software = description.find("llvmpipe") != std::string::npos ||
+                              description.find("softpipe") != std::string::npos;
+        plan_config.cpu_mask = software;
+        // VELLUM_GL_MASK=gpu|cpu overrides the choice (tests cover both paths on one machine).
+        if (const char* mask = std::getenv("VELLUM_GL_MASK")) {
+            if (std::string_view(mask) == "gpu") plan_config.cpu_mask = false;
+            if (std::string_view(mask) == "cpu") plan_config.cpu_mask = true;
+        }
+
+        Object vs, fs;
+        auto v = compile(GL_VERTEX_SHADER, gl::kVertexShader, vs);
+        if (!v) return v.error();
+        auto f = compile(GL_FRAGMENT_SHADER, gl::kFragmentShader, fs);
+        if (!f) return f.error();
+        program = Object(&api, Object::Kind::kProgram, api.CreateProgram());
+        api.AttachShader(program.id(), vs.id());
+        api.AttachShader(program.id(), fs.id());
+        api.LinkProgram(program.id());
+        GLint linked = 0;
+        api.GetProgramiv(program.id(), GL_LINK_STATUS, &linked);
+        if (!linked) {
+            char log[2048] = {};
+            api.GetProgramInfoLog(program.id(), sizeof log, nullptr, log);
+            return make_error(ErrorCode::kGl, std::string("program link failed: ") + log);
+        }
+        api.UseProgram(program.id());
+        size_location = api.GetUniformLocation(program.id(), "u_size");
+        api.Uniform1i(api.GetUniformLocation(program.id(), "u_mask"), 0);
+        api.Uniform1i(api.GetUniformLocation(program.id(), "u_layer"), 1);
+        api.Uniform1i(api.GetUniformLocation(program.id(), "u_atlas"), 2);
+
+        GLuint id = 0;
+        api.GenVertexArrays(1, &id);
+        vao = Object(&api, Object::Kind::kVertexArray, id);
+        api.GenBuffers(1, &id);
+        vbo = Object(&api, Object::Kind::kBuffer, id);
+        api.BindVertexArray(vao.id());
+        api.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
+        const auto stride = static_cast<GLsizei>(sizeof(gl::Vertex));
+        const auto attrib = [&](GLuint index, GLint size, std::size_t offset) {
+            api.EnableVertexAttribArray(index);
+            api.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride,
+                                    reinterpret_cast<const void*>(offset));
+        };
+        attrib(0, 2, offsetof(gl::Vertex, x));
+        attrib(1, 2, offsetof(gl::Vertex, ax));
+        attrib(2, 2, offsetof(gl::Vertex, bx));
+        attrib(3, 2, offsetof(gl::Vertex, cx));
+        attrib(4, 4, offsetof(gl::Vertex, r));
+        attrib(5, 1, offsetof(gl::Vertex, mode));
+        if (std::string e = gl::check_errors(api, "init"); !e.empty()) {
+            return make_error(ErrorCode::kGl, e);
+        }
+        return Ok{};
+    }
+
+    int samples_for(Antialias mode) const { return mode == Antialias::kMsaa ? max_samples : 1; }
+
+    void ensure_atlas(int w, int h) {
+        if (w <= atlas_width && h <= atlas_height) return;
+        atlas_width = std::max(w, atlas_width);
+        atlas_height = std::max(h, atlas_height);
+        atlas_texture = make_texture(api, atlas_width, atlas_height, GL_R32F, GL_RED, GL_FLOAT);
+    }
+
+    Status ensure_targets(int w, int h, Antialias mode, int layers, bool need_mask) {
+        if (w != width || h != height || mode != aa) {
+            targets.clear();
+            mask_texture.reset();
+            mask_fbo.reset();
+            width = w;
+            height = h;
+            aa = mode;
+        }
+        const bool stencil = mode != Antialias::kAnalytic;
+        while (static_cast<int>(targets.size()) < layers + 1) {
+            auto t = make_target(api, w, h, samples_for(mode), stencil);
+            if (!t) return t.error();
+            targets.push_back(std::move(t.value()));
+        }
+        if (need_mask && mask_fbo.id() == 0) {
+            mask_texture = make_texture(api, w, h, GL_R32F, GL_RED, GL_FLOAT);
+            mask_fbo = make_framebuffer(api);
+            api.BindFramebuffer(GL_FRAMEBUFFER, mask_fbo.id());
+            api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                                     mask_texture.id(), 0);
+            if (Status s = check_framebuffer(api, "the coverage mask"); !s) return s;
+            // Each mask path zeroes its own rectangle before accumulating (kMaskClear); this
+            // clear only makes the rest defined.
+            api.ClearColor(0, 0, 0, 0);
+            api.Clear(GL_COLOR_BUFFER_BIT);
+        }
+        return Ok{};
+    }
+
+    void draw(const gl::Range& r) const {
+        if (r.empty()) return;
+        api.DrawArrays(GL_TRIANGLES, static_cast<GLint>(r.first), static_cast<GLsizei>(r.count));
+    }
+
+    void clear_target(StateCache& state, const Target& t, const PremulColor& c) {
+        state.framebuffer(t.fbo.id());
+        state.color_write(true);
+        // glClear obeys the stencil write mask: clear every bit.
+        state.stencil(StencilUse::kOff);
+        api.StencilMask(0xFF);
+        api.ClearColor(c.r, c.g, c.b, c.a);
+        api.ClearStencil(0);
+        api.Clear(GL_COLOR_BUFFER_BIT | (aa != Antialias::kAnalytic ? GL_STENCIL_BUFFER_BIT : 0u));
+        state.invalidate();  // the raw StencilMask call bypassed the cache
+    }
+
+    void run_batch(StateCache& state, const Target& target, const gl::Batch& b) {
+        if (b.atlas_page >= 0) {
+            // One upload for the whole segment's CPU masks.
+            const gl::AtlasPage& page = plan.pages[static_cast<std::size_t>(b.atlas_page)];
+            state.texture(2, atlas_texture.id());
+            api.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            api.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, page.width, page.height, GL_RED, GL_FLOAT,
+                              plan.atlas_data.data() + page.offset);
+        }
+        if (!b.mask_area.empty()) {
+            state.texture(0, 0);  // never sample the mask while drawing into it
+            state.framebuffer(mask_fbo.id());
+            state.stencil(StencilUse::kOff);
+            state.color_write(true);
+            state.blend(Blend::kOff);
+            draw(b.mask_clear);
+            state.blend(Blend::kAdd);
+            draw(b.mask_area);
+        }
+        state.framebuffer(target.fbo.id());
+        if (!b.stencil[0].empty() || !b.stencil[1].empty()) {
+            state.color_write(false);
+            state.blend(Blend::kOff);
+            for (std::size_t rule = 0; rule < 2; ++rule) {
+                if (b.stencil[rule].empty()) continue;
+                state.stencil(rule == 0 ? StencilUse::kNonZero : StencilUse::kEvenOdd);
+                draw(b.stencil[rule]);
+            }
+            state.color_write(true);
+        }
+        if (!b.cover_stencil.empty()) {
+            state.stencil(StencilUse::kCover);
+            state.blend(Blend::kPremul);
+            draw(b.cover_stencil);
+        }
+        if (!b.cover.empty()) {
+            state.stencil(StencilUse::kOff);
+            state.color_write(true);
+            state.blend(Blend::kPremul);
+            if (mask_texture.id() != 0) state.texture(0, mask_texture.id());
+            if (atlas_texture.id() != 0) state.texture(2, atlas_texture.id());
+            draw(b.cover);
+        }
+    }
+
+    Result<Pixmap> render(const Scene& scene, const RenderOptions& options) {
+        const int w = options.width_px;
+        const int h = options.height_px;
+        if (w <= 0 || h <= 0) {
+            return make_error(ErrorCode::kInvalid, "render size must be at least 1×1 pixels");
+        }
+        if (w > max_size || h > max_size) {
+            return make_error(ErrorCode::kLimit,
+                              "render size " + std::to_string(w) + "×" + std::to_string(h) +
+                                  " exceeds the GL limit of " + std::to_string(max_size) +
+                                  " px; use render_to_png, which tiles");
+        }
+        if (Status s = context->make_current(); !s) return s.error();
+        gl::build_plan(scene, options, plan, plan_config);
+        if (Status s =
+                ensure_targets(w, h, options.antialias, plan.max_layer_depth, plan.uses_mask);
+            !s) {
+            return s.error();
+        }
+        if (plan.atlas_width > 0) ensure_atlas(plan.atlas_width, plan.atlas_height);
+
+        // One upload per frame.
+        api.BindVertexArray(vao.id());
+        api.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
+        api.BufferData(GL_ARRAY_BUFFER,
+                       static_cast<GLsizeiptr>(plan.vertices.size() * sizeof(gl::Vertex)),
+                       plan.vertices.data(), GL_STREAM_DRAW);
+        api.UseProgram(program.id());
+        api.Uniform2f(size_location, static_cast<float>(w), static_cast<float>(h));
+        api.Viewport(0, 0, w, h);
+        api.Disable(GL_DEPTH_TEST);
+        api.Disable(GL_CULL_FACE);
+        api.Disable(GL_SCISSOR_TEST);
+
+        StateCache state(api);
+        clear_target(state, targets[0], options.background.premultiplied());
+        int depth = 0;
+        for (const gl::Step& step : plan.steps) {
+            switch (step.kind) {
+                case gl::Step::Kind::kBatch:
+                    run_batch(state, targets[static_cast<std::size_t>(depth)], step.batch);
+                    break;
+                case gl::Step::Kind::kPushLayer:
+                    ++depth;
+                    clear_target(state, targets[static_cast<std::size_t>(depth)], PremulColor{});
+                    break;
+                case gl::Step::Kind::kPopLayer: {
+                    const Target& layer = targets[static_cast<std::size_t>(depth)];
+                    layer.resolve(api, w, h);
+                    state.invalidate();  // resolve rebinds framebuffers
+                    --depth;
+                    state.framebuffer(targets[static_cast<std::size_t>(depth)].fbo.id());
+                    state.stencil(StencilUse::kOff);
+                    state.color_write(true);
+                    state.blend(Blend::kPremul);
+                    state.texture(1, layer.texture.id());
+                    draw(step.composite);
+                    state.texture(1, 0);  // the layer is drawn into again later
+                    break;
+                }
+            }
+        }
+        const Target& out = targets[0];
+        out.resolve(api, w, h);
+        api.BindFramebuffer(GL_READ_FRAMEBUFFER, out.read_fbo());
+        api.ReadBuffer(GL_COLOR_ATTACHMENT0);
+        api.PixelStorei(GL_PACK_ALIGNMENT, 1);
+        Pixmap pixmap(w, h);
+        // Device row 0 was drawn into GL row 0 (see the vertex shader), so GL's bottom-up rows
+        // are the pixmap's top-down rows: no flip.
+        api.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixmap.data());
+        api.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        if (std::string e = gl::check_errors(api, "render"); !e.empty()) {
+            return make_error(ErrorCode::kGl, e);
+        }
+        return pixmap;
+    }
+};
+
 GlRenderer::GlRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-GlRenderer::~GlRenderer() = default;
-Result<std::unique_ptr<GlRenderer>> GlRenderer::create(GlContextKind) {
-    return make_error(ErrorCode::kUnsupported, "the GL backend is not built yet");
+GlRenderer::~GlRenderer() {
+    // GL objects are deleted with the context current, before the context goes.
+    if (impl_ && impl_->context && impl_->context->make_current()) {
+        impl_->targets.clear();
+        impl_->mask_texture.reset();
+        impl_->mask_fbo.reset();
+        impl_->atlas_texture.reset();
+        impl_->program.reset();
+        impl_->vao.reset();
+        impl_->vbo.reset();
+    }
 }
-Result<Pixmap> GlRenderer::render(const Scene&, const RenderOptions&) {
-    return make_error(ErrorCode::kUnsupported, "the GL backend is not built yet");
+
+Result<std::unique_ptr<GlRenderer>> GlRenderer::create(GlContextKind kind) {
+    auto context = gl::create_context(kind);
+    if (!context) return context.error();
+    auto impl = std::make_unique<Impl>();
+    impl->context = std::move(context.value());
+    if (Status s = impl->init(); !s) return s.error();
+    return std::unique_ptr<GlRenderer>(new GlRenderer(std::move(impl)));
 }
-std::string GlRenderer::description() const { return {}; }
+
+Result<Pixmap> GlRenderer::render(const Scene& scene, const RenderOptions& options) {
+    return impl_->render(scene, options);
+}
+
+Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& options,
+                                 const std::string& path) {
+    const int w = options.width_px;
+    const int h = options.height_px;
+    if (w <= 0 || h <= 0) {
+        return make_error(ErrorCode::kInvalid, "render size must be at least 1×1 pixels");
+    }
+    // Band rows: the full-width band pixmap stays under 48 MiB; tiles under 8192 px wide keep
+    // the GL targets (colour, mask, stencil: ~9 bytes a pixel) near 100 MiB at most.
+    constexpr std::int64_t kBandBytes = std::int64_t{48} << 20;
+    const int limit = std::max(impl_->max_size, 1);
+    const int tile_w = std::min({w, limit, 8192});
+    const auto rows_in_budget = static_cast<int>(kBandBytes / (std::int64_t{4} * w));
+    const int band_h = std::max(1, std::min({h, limit, std::max(16, rows_in_budget)}));
+    PngStreamWriter writer;
+    if (Status s = writer.open(path, w, h); !s) return s;
+    for (int y0 = 0; y0 < h; y0 += band_h) {
+        const int bh = std::min(band_h, h - y0);
+        Pixmap band(w, bh);
+        for (int x0 = 0; x0 < w; x0 += tile_w) {
+            const int tw = std::min(tile_w, w - x0);
+            RenderOptions tile = options;
+            tile.width_px = tw;
+            tile.height_px = bh;
+            // The tile sees the output shifted so its corner is at the origin.
+            tile.view = Transform::translate(-x0, -y0) * options.view;
+            auto pixels = render(scene, tile);
+            if (!pixels) return pixels.error();
+            for (int y = 0; y < bh; ++y) {
+                const auto src = pixels->row(y);
+                std::copy(src.begin(), src.end(), band.row(y).begin() + x0);
+            }
+        }
+        if (Status s = writer.write_rows(band); !s) return s;
+    }
+    return writer.finish();
+}
+
+std::string GlRenderer::description() const { return impl_->description; }
+
 }  // namespace vellum

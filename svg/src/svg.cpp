@@ -1,1 +1,963 @@
-// placeholder: being written
+// SVG document → Scene: XML through libxml2, the element subset of issue #2, presentation
+// attributes and `style` declarations with CSS inheritance, viewBox and preserveAspectRatio.
+
+#include "vellum/svg/svg.h"
+
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <libxml/xmlerror.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <unordered_map>
+
+#include "number_parser.h"
+#include "style.h"
+#include "vellum/svg/path_data.h"
+#include "vellum/vector/dash.h"
+#include "vellum/vector/path_builder.h"
+
+namespace vellum {
+namespace {
+
+using detail::Length;
+using detail::LengthAxis;
+using detail::LengthContext;
+using detail::LengthUnit;
+using detail::trim;
+
+// Documents above this are refused before parsing: far beyond any real illustration, and it
+// bounds the parser's memory (libxml2's entity-amplification limits cover the rest, as long as
+// XML_PARSE_HUGE stays off).
+constexpr std::size_t kMaxDocumentBytes = std::size_t{64} << 20;
+constexpr std::string_view kSvgNamespace = "http://www.w3.org/2000/svg";
+// resvg's fallback size for a document with neither size nor viewBox and nothing drawn.
+constexpr double kDefaultSize = 100.0;
+
+struct XmlDocFree {
+    void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
+};
+struct XmlCharFree {
+    void operator()(xmlChar* s) const { xmlFree(s); }
+};
+struct ParserCtxtFree {
+    void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
+};
+
+// The first error libxml2 reports, with its position.
+struct XmlErrorCapture {
+    bool has_error = false;
+    int line = 0;
+    int column = 0;
+    std::string message;
+};
+
+// libxml2 2.9 passes a non-const xmlError*; later versions a const one. Both convert.
+void capture_xml_error(void* user, xmlError* error) {
+    auto* capture = static_cast<XmlErrorCapture*>(user);
+    if (capture->has_error || error == nullptr || error->level < XML_ERR_ERROR) return;
+    capture->has_error = true;
+    capture->line = error->line;
+    capture->column = error->int2;
+    std::string message = error->message != nullptr ? error->message : "malformed XML";
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) {
+        message.pop_back();
+    }
+    capture->message = std::move(message);
+}
+
+// External entities (SYSTEM "file:///etc/passwd") are never loaded: XML_PARSE_NOENT would
+// otherwise substitute them. Internal entities still expand.
+xmlParserInputPtr refuse_external_entity(const char* /*url*/, const char* /*id*/,
+                                         xmlParserCtxtPtr /*ctxt*/) {
+    return nullptr;
+}
+
+bool is_svg_element(const xmlNode* n) {
+    return n->type == XML_ELEMENT_NODE && n->ns != nullptr && n->ns->href != nullptr &&
+           std::string_view(reinterpret_cast<const char*>(n->ns->href)) == kSvgNamespace;
+}
+
+std::string_view element_name(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
+
+// The value of a no-namespace attribute.
+std::optional<std::string> attribute(const xmlNode* n, std::string_view name) {
+    for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
+        if (a->ns != nullptr) continue;
+        if (std::string_view(reinterpret_cast<const char*>(a->name)) != name) continue;
+        std::unique_ptr<xmlChar, XmlCharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
+        return std::string(v ? reinterpret_cast<const char*>(v.get()) : "");
+    }
+    return std::nullopt;
+}
+
+// ----------------------------------------------------------------------------- styles
+
+// A viewBox in user units, in double as the transform it becomes.
+struct ViewBox {
+    double x = 0.0;
+    double y = 0.0;
+    double width = 0.0;
+    double height = 0.0;
+};
+
+struct PaintValue {
+    enum class Kind { kNone, kColor, kCurrentColor };
+    Kind kind = Kind::kNone;
+    Color color;
+};
+
+// The computed style of an element. The inherited properties come first; opacity and display
+// are not inherited (reset for each element).
+struct ComputedStyle {
+    PaintValue fill{PaintValue::Kind::kColor, Color::black()};
+    PaintValue stroke;
+    FillRule fill_rule = FillRule::kNonZero;
+    float fill_opacity = 1.0f;
+    float stroke_opacity = 1.0f;
+    Length stroke_width{1.0, LengthUnit::kNone};
+    LineCap cap = LineCap::kButt;
+    LineJoin join = LineJoin::kMiter;
+    float miter_limit = 4.0f;
+    std::vector<Length> dashes;  // Empty: none.
+    Length dash_offset;
+    Color color = Color::black();
+    bool visible = true;
+    // Not inherited.
+    float opacity = 1.0f;
+    bool display_none = false;
+};
+
+std::optional<float> parse_opacity(std::string_view text) {
+    // <alpha-value>: a number or a percentage, clamped to [0, 1].
+    detail::NumberScanner s(trim(text));
+    const std::optional<double> v = s.number();
+    if (!v || !std::isfinite(*v)) return std::nullopt;
+    double value = *v;
+    if (s.consume('%')) value /= 100.0;
+    if (!s.at_end()) return std::nullopt;
+    return static_cast<float>(std::clamp(value, 0.0, 1.0));
+}
+
+// ----------------------------------------------------------------------------- the builder
+
+class Builder {
+  public:
+    Builder(std::string_view text, const SvgOptions& options, xmlDoc* doc)
+        : text_(text), options_(options), doc_(doc) {
+        // Line starts, for attribute columns.
+        line_starts_.push_back(0);
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            if (text[i] == '\n') line_starts_.push_back(i + 1);
+        }
+        index_ids(xmlDocGetRootElement(doc));
+    }
+
+    Result<SvgDocument> build() {
+        xmlNode* root = xmlDocGetRootElement(doc_);
+        if (root == nullptr || !is_svg_element(root) || element_name(root) != "svg") {
+            const SourcePos pos = root ? element_pos(root) : SourcePos{1, 1};
+            return make_error(ErrorCode::kParse,
+                              format_pos(pos) + ": the root element is not an SVG <svg>");
+        }
+        SvgDocument out;
+        ComputedStyle style;
+        compute_style(root, ComputedStyle{}, style);
+
+        // The viewport: width/height with units; percentages and missing sizes come from the
+        // viewBox (SVG 2 §8.2; resvg's behaviour for the outermost svg).
+        const std::optional<ViewBox> view_box = parse_view_box(root);
+        const LengthContext abs_context;
+        auto dimension = [&](std::string_view name, LengthAxis axis) -> std::optional<double> {
+            const std::optional<std::string> v = attribute(root, name);
+            if (!v) return std::nullopt;
+            const std::optional<Length> len = detail::parse_length(*v);
+            if (!len) {
+                warn(root, name, "invalid " + std::string(name) + " '" + *v + "'");
+                return std::nullopt;
+            }
+            if (len->unit == LengthUnit::kPercent) {
+                if (!view_box) return std::nullopt;
+                const double base = axis == LengthAxis::kX ? view_box->width : view_box->height;
+                return base * len->value / 100.0;
+            }
+            const double px = detail::resolve_length(*len, axis, abs_context);
+            if (!(px > 0.0)) {
+                warn(root, name, "non-positive " + std::string(name) + " ignored");
+                return std::nullopt;
+            }
+            return px;
+        };
+        std::optional<double> width = dimension("width", LengthAxis::kX);
+        std::optional<double> height = dimension("height", LengthAxis::kY);
+        if (view_box) {
+            const double aspect = view_box->width / view_box->height;
+            if (!width && !height) {
+                width = view_box->width;
+                height = view_box->height;
+            } else if (!width) {
+                width = *height * aspect;
+            } else if (!height) {
+                height = *width / aspect;
+            }
+        }
+        // Without a viewBox, percentages resolve against the size itself; with neither, the
+        // content bounds decide it afterwards.
+        context_.viewport_width = view_box ? view_box->width : width.value_or(kDefaultSize);
+        context_.viewport_height = view_box ? view_box->height : height.value_or(kDefaultSize);
+
+        Group& root_group = out.scene.root;
+        if (view_box) {
+            root_group.transform = view_box_transform(*view_box, root, *width, *height);
+        }
+        if (const std::optional<std::string> t = attribute(root, "transform")) {
+            root_group.transform = parse_transform_attr(root, *t) * root_group.transform;
+        }
+        root_group.opacity = style.opacity;
+        build_children(root, style, root_group.children);
+
+        if (!width || !height) {
+            // No size and no viewBox: the content's bounds (strokes included) from the
+            // origin, as resvg's structure/svg/no-size reference shows.
+            const Rect bounds = node_bounds(root_group, Transform());
+            if (!width) width = bounds.is_empty() ? kDefaultSize : double{bounds.right};
+            if (!height) height = bounds.is_empty() ? kDefaultSize : double{bounds.bottom};
+            if (!(*width > 0.0)) width = kDefaultSize;
+            if (!(*height > 0.0)) height = kDefaultSize;
+        }
+        out.scene.width = static_cast<float>(*width);
+        out.scene.height = static_cast<float>(*height);
+        out.diagnostics = std::move(diagnostics_);
+        return out;
+    }
+
+  private:
+    // ------------------------------------------------------------------ positions
+
+    SourcePos element_pos(const xmlNode* n) const {
+        const int line = static_cast<int>(xmlGetLineNo(n));
+        if (line <= 0) return {};
+        // libxml2 records the line where the start tag was parsed; find "<name" near it.
+        const std::string needle = "<" + std::string(element_name(n));
+        for (int l = line; l >= 1 && l > line - 64; --l) {
+            const std::string_view s = line_text(l);
+            const std::size_t at = s.find(needle);
+            if (at != std::string_view::npos) return {l, static_cast<int>(at) + 1};
+        }
+        return {line, 1};
+    }
+
+    // The position of attribute `name` of `n`: libxml2 gives only the node's line, so search
+    // that line and the lines above it (a start tag may span lines) for `name=`.
+    SourcePos attribute_pos(const xmlNode* n, std::string_view name) const {
+        const SourcePos element = element_pos(n);
+        const int line = static_cast<int>(xmlGetLineNo(n));
+        if (line <= 0) return element;
+        for (int l = line; l >= std::max(1, element.line); --l) {
+            const std::string_view s = line_text(l);
+            std::size_t at = 0;
+            while ((at = s.find(name, at)) != std::string_view::npos) {
+                const bool starts_word = at == 0 || detail::is_svg_space(s[at - 1]) ||
+                                         s[at - 1] == '"' || s[at - 1] == '\'';
+                std::size_t after = at + name.size();
+                while (after < s.size() && detail::is_svg_space(s[after])) ++after;
+                if (starts_word && after < s.size() && s[after] == '=') {
+                    return {l, static_cast<int>(at) + 1};
+                }
+                at += name.size();
+            }
+        }
+        return {element.line, element.line == line ? element.column : 1};
+    }
+
+    std::string_view line_text(int line) const {
+        const auto i = static_cast<std::size_t>(line - 1);
+        if (i >= line_starts_.size()) return {};
+        const std::size_t begin = line_starts_[i];
+        const std::size_t end = i + 1 < line_starts_.size() ? line_starts_[i + 1] : text_.size();
+        return text_.substr(begin, end - begin);
+    }
+
+    std::string format_pos(SourcePos pos) const {
+        return options_.filename + ":" + std::to_string(pos.line) + ":" +
+               std::to_string(pos.column);
+    }
+
+    void warn(const xmlNode* n, std::string_view attr, std::string message) {
+        diagnostics_.push_back(
+            Diagnostic{attr.empty() ? element_pos(n) : attribute_pos(n, attr), std::move(message)});
+    }
+
+    // ------------------------------------------------------------------ ids
+
+    void index_ids(xmlNode* n) {
+        for (; n != nullptr; n = n->next) {
+            if (n->type != XML_ELEMENT_NODE) continue;
+            if (const std::optional<std::string> id = attribute(n, "id")) {
+                ids_.emplace(*id, n);  // The first element with an id wins.
+            }
+            index_ids(n->children);
+        }
+    }
+
+    // ------------------------------------------------------------------ style
+
+    std::optional<PaintValue> parse_paint(const xmlNode* n, std::string_view name,
+                                          std::string_view text) {
+        const std::string_view t = trim(text);
+        if (t == "none") return PaintValue{};
+        if (t == "currentColor") return PaintValue{PaintValue::Kind::kCurrentColor, {}};
+        if (t.substr(0, 4) == "url(") {
+            const std::size_t close = t.find(')');
+            if (close == std::string_view::npos) return std::nullopt;
+            std::string_view ref = trim(t.substr(4, close - 4));
+            if (ref.size() >= 2 && (ref.front() == '"' || ref.front() == '\'') &&
+                ref.back() == ref.front()) {
+                ref = ref.substr(1, ref.size() - 2);
+            }
+            const std::string_view fallback = trim(t.substr(close + 1));
+            const bool has_target =
+                ref.size() > 1 && ref.front() == '#' && ids_.count(std::string(ref.substr(1)));
+            if (!fallback.empty()) {
+                if (has_target) {
+                    // TODO(#4): gradients and patterns; render the fallback until then.
+                    warn(n, name,
+                         "paint server '" + std::string(ref) +
+                             "' is not supported yet; using the fallback");
+                }
+                const std::optional<PaintValue> fb = parse_paint(n, name, fallback);
+                return fb ? fb : PaintValue{};
+            }
+            if (has_target) {
+                // TODO(#4): gradients and patterns. A reference to a non-paint-server element
+                // draws nothing either (SVG 2 §13.2).
+                warn(n, name, "paint server '" + std::string(ref) + "' is not supported yet");
+            }
+            return PaintValue{};
+        }
+        if (const std::optional<Color> c = detail::parse_color(t)) {
+            return PaintValue{PaintValue::Kind::kColor, *c};
+        }
+        return std::nullopt;
+    }
+
+    // Applies one declaration (presentation attribute or style property) to `style`. Invalid
+    // values are ignored, so the value the element had (inherited or from a presentation
+    // attribute) stays, as CSS drops invalid declarations.
+    void apply(const xmlNode* n, const std::string& name, std::string_view raw,
+               const ComputedStyle& parent, ComputedStyle& style) {
+        const std::string_view value = trim(raw);
+        const bool inherit = value == "inherit";
+        auto invalid = [&] {
+            warn(n, name, "invalid " + name + " '" + std::string(value) + "' ignored");
+        };
+        if (name == "fill") {
+            if (inherit) {
+                style.fill = parent.fill;
+            } else if (auto p = parse_paint(n, name, value)) {
+                style.fill = *p;
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke") {
+            if (inherit) {
+                style.stroke = parent.stroke;
+            } else if (auto p = parse_paint(n, name, value)) {
+                style.stroke = *p;
+            } else {
+                invalid();
+            }
+        } else if (name == "color") {
+            if (inherit) {
+                style.color = parent.color;
+            } else if (value == "currentColor") {
+                style.color = parent.color;
+            } else if (auto c = detail::parse_color(value)) {
+                style.color = *c;
+            } else {
+                invalid();
+            }
+        } else if (name == "fill-rule") {
+            if (inherit) {
+                style.fill_rule = parent.fill_rule;
+            } else if (value == "nonzero") {
+                style.fill_rule = FillRule::kNonZero;
+            } else if (value == "evenodd") {
+                style.fill_rule = FillRule::kEvenOdd;
+            } else {
+                invalid();
+            }
+        } else if (name == "fill-opacity" || name == "stroke-opacity" || name == "opacity") {
+            float& target = name == "fill-opacity"     ? style.fill_opacity
+                            : name == "stroke-opacity" ? style.stroke_opacity
+                                                       : style.opacity;
+            const float& from = name == "fill-opacity"     ? parent.fill_opacity
+                                : name == "stroke-opacity" ? parent.stroke_opacity
+                                                           : parent.opacity;
+            if (inherit) {
+                target = from;
+            } else if (auto o = parse_opacity(value)) {
+                target = *o;
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-width") {
+            const std::optional<Length> len = detail::parse_length(value);
+            if (inherit) {
+                style.stroke_width = parent.stroke_width;
+            } else if (len && len->value >= 0.0) {
+                style.stroke_width = *len;
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-linecap") {
+            if (inherit) {
+                style.cap = parent.cap;
+            } else if (value == "butt") {
+                style.cap = LineCap::kButt;
+            } else if (value == "round") {
+                style.cap = LineCap::kRound;
+            } else if (value == "square") {
+                style.cap = LineCap::kSquare;
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-linejoin") {
+            if (inherit) {
+                style.join = parent.join;
+            } else if (value == "miter") {
+                style.join = LineJoin::kMiter;
+            } else if (value == "round") {
+                style.join = LineJoin::kRound;
+            } else if (value == "bevel") {
+                style.join = LineJoin::kBevel;
+            } else if (value == "miter-clip" || value == "arcs") {
+                // SVG 2 joins the stroker lacks; miter is their fallback in SVG 2 §13.5.4
+                // for viewers without them.
+                warn(n, name,
+                     "stroke-linejoin '" + std::string(value) + "' is not supported; using miter");
+                style.join = LineJoin::kMiter;
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-miterlimit") {
+            detail::NumberScanner s(value);
+            const std::optional<double> v = s.number();
+            if (inherit) {
+                style.miter_limit = parent.miter_limit;
+            } else if (v && s.at_end() && *v >= 1.0 && std::isfinite(*v)) {
+                style.miter_limit = static_cast<float>(*v);
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-dasharray") {
+            if (inherit) {
+                style.dashes = parent.dashes;
+            } else if (value == "none") {
+                style.dashes.clear();
+            } else if (auto d = parse_dash_array(value)) {
+                style.dashes = std::move(*d);
+            } else {
+                invalid();
+            }
+        } else if (name == "stroke-dashoffset") {
+            const std::optional<Length> len = detail::parse_length(value);
+            if (inherit) {
+                style.dash_offset = parent.dash_offset;
+            } else if (len) {
+                style.dash_offset = *len;
+            } else {
+                invalid();
+            }
+        } else if (name == "display") {
+            style.display_none = value == "none";
+        } else if (name == "visibility") {
+            if (inherit) {
+                style.visible = parent.visible;
+            } else if (value == "visible") {
+                style.visible = true;
+            } else if (value == "hidden" || value == "collapse") {
+                style.visible = false;
+            } else {
+                invalid();
+            }
+        } else if (name == "clip-path" || name == "mask" || name == "filter" ||
+                   name == "marker-start" || name == "marker-mid" || name == "marker-end" ||
+                   name == "marker") {
+            if (value != "none") warn(n, name, name + " is not supported yet");
+        }
+    }
+
+    static std::optional<std::vector<Length>> parse_dash_array(std::string_view text) {
+        std::vector<Length> out;
+        std::string_view rest = trim(text);
+        while (!rest.empty()) {
+            std::size_t end = 0;
+            while (end < rest.size() && rest[end] != ',' && !detail::is_svg_space(rest[end])) {
+                ++end;
+            }
+            const std::optional<Length> len = detail::parse_length(rest.substr(0, end));
+            if (!len) return std::nullopt;
+            out.push_back(*len);
+            detail::NumberScanner s(rest.substr(end));
+            s.skip_comma_ws();
+            rest = s.rest();
+        }
+        return out;
+    }
+
+    // The element's computed style from its parent's: inherited properties carry over, then
+    // presentation attributes apply, then `style` declarations (which win over presentation
+    // attributes, SVG 2 §6.6), !important ones last.
+    void compute_style(const xmlNode* n, const ComputedStyle& parent, ComputedStyle& style) {
+        style = parent;
+        style.opacity = 1.0f;
+        style.display_none = false;
+        std::optional<std::string> style_attr;
+        for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
+            if (a->ns != nullptr) continue;
+            const std::string name = reinterpret_cast<const char*>(a->name);
+            if (name == "style") {
+                style_attr = attribute(n, "style");
+                continue;
+            }
+            if (!is_property(name)) continue;
+            std::unique_ptr<xmlChar, XmlCharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
+            apply(n, name, v ? reinterpret_cast<const char*>(v.get()) : "", parent, style);
+        }
+        if (style_attr) {
+            const std::vector<detail::Declaration> decls = detail::parse_declarations(*style_attr);
+            for (int pass = 0; pass < 2; ++pass) {
+                for (const detail::Declaration& d : decls) {
+                    if (d.important != (pass == 1) || !is_property(d.name)) continue;
+                    apply(n, d.name, d.value, parent, style);
+                }
+            }
+        }
+    }
+
+    static bool is_property(std::string_view name) {
+        static constexpr std::string_view kProperties[] = {
+            "fill",
+            "stroke",
+            "color",
+            "fill-rule",
+            "fill-opacity",
+            "stroke-opacity",
+            "opacity",
+            "stroke-width",
+            "stroke-linecap",
+            "stroke-linejoin",
+            "stroke-miterlimit",
+            "stroke-dasharray",
+            "stroke-dashoffset",
+            "display",
+            "visibility",
+            "clip-path",
+            "mask",
+            "filter",
+            "marker-start",
+            "marker-mid",
+            "marker-end",
+            "marker",
+        };
+        return std::find(std::begin(kProperties), std::end(kProperties), name) !=
+               std::end(kProperties);
+    }
+
+    // ------------------------------------------------------------------ geometry attributes
+
+    Transform parse_transform_attr(const xmlNode* n, const std::string& text) {
+        if (const std::optional<Transform> t = detail::parse_transform(text)) return *t;
+        // resvg's structure/transform and shapes/path/invalid-transform tests: an invalid
+        // list is ignored and the element renders untransformed.
+        warn(n, "transform", "invalid transform '" + text + "' ignored");
+        return Transform();
+    }
+
+    // A length attribute in user units; `fallback` when absent or invalid.
+    double length_attr(const xmlNode* n, std::string_view name, LengthAxis axis, double fallback) {
+        const std::optional<std::string> v = attribute(n, name);
+        if (!v) return fallback;
+        const std::optional<Length> len = detail::parse_length(*v);
+        if (!len) {
+            warn(n, name, "invalid " + std::string(name) + " '" + *v + "' ignored");
+            return fallback;
+        }
+        return detail::resolve_length(*len, axis, context_);
+    }
+    // A length attribute that may be absent ("auto" for rx/ry).
+    std::optional<double> optional_length_attr(const xmlNode* n, std::string_view name,
+                                               LengthAxis axis) {
+        const std::optional<std::string> v = attribute(n, name);
+        if (!v || trim(*v) == "auto") return std::nullopt;
+        const std::optional<Length> len = detail::parse_length(*v);
+        if (!len) {
+            warn(n, name, "invalid " + std::string(name) + " '" + *v + "' ignored");
+            return std::nullopt;
+        }
+        return detail::resolve_length(*len, axis, context_);
+    }
+
+    std::optional<ViewBox> parse_view_box(const xmlNode* n) {
+        const std::optional<std::string> v = attribute(n, "viewBox");
+        if (!v) return std::nullopt;
+        const auto [nums, complete] = detail::parse_number_list(*v);
+        if (!complete || nums.size() != 4 || !(nums[2] > 0.0) || !(nums[3] > 0.0)) {
+            warn(n, "viewBox", "invalid viewBox '" + *v + "' ignored");
+            return std::nullopt;
+        }
+        return ViewBox{nums[0], nums[1], nums[2], nums[3]};
+    }
+
+    // The viewBox → viewport transform (SVG 2 §8.2, "equivalent transform").
+    Transform view_box_transform(const ViewBox& vb, const xmlNode* n, double width, double height) {
+        std::string par = "xMidYMid meet";
+        if (const std::optional<std::string> v = attribute(n, "preserveAspectRatio")) par = *v;
+        std::istringstream words(par);
+        std::string align;
+        std::string mode = "meet";
+        words >> align;
+        if (align == "defer") words >> align;
+        words >> mode;
+        static constexpr std::string_view kAligns[] = {
+            "none",     "xMinYMin", "xMidYMin", "xMaxYMin", "xMinYMid",
+            "xMidYMid", "xMaxYMid", "xMinYMax", "xMidYMax", "xMaxYMax"};
+        if (std::find(std::begin(kAligns), std::end(kAligns), align) == std::end(kAligns) ||
+            (mode != "meet" && mode != "slice")) {
+            warn(n, "preserveAspectRatio", "invalid preserveAspectRatio '" + par + "' ignored");
+            align = "xMidYMid";
+            mode = "meet";
+        }
+        double sx = width / vb.width;
+        double sy = height / vb.height;
+        if (align != "none") {
+            sx = sy = mode == "slice" ? std::max(sx, sy) : std::min(sx, sy);
+        }
+        double tx = -vb.x * sx;
+        double ty = -vb.y * sy;
+        const double free_x = width - vb.width * sx;
+        const double free_y = height - vb.height * sy;
+        if (align.find("xMid") != std::string::npos) tx += free_x / 2.0;
+        if (align.find("xMax") != std::string::npos) tx += free_x;
+        if (align.find("YMid") != std::string::npos) ty += free_y / 2.0;
+        if (align.find("YMax") != std::string::npos) ty += free_y;
+        return Transform(sx, 0, 0, sy, tx, ty);
+    }
+
+    // ------------------------------------------------------------------ elements
+
+    void build_children(const xmlNode* parent, const ComputedStyle& parent_style,
+                        std::vector<Node>& out) {
+        for (const xmlNode* c = parent->children; c != nullptr; c = c->next) {
+            if (c->type != XML_ELEMENT_NODE) continue;
+            if (!is_svg_element(c)) {
+                // Elements from other namespaces and everything inside them are not SVG.
+                continue;
+            }
+            build_element(c, parent_style, out);
+        }
+    }
+
+    void build_element(const xmlNode* n, const ComputedStyle& parent_style,
+                       std::vector<Node>& out) {
+        const std::string_view name = element_name(n);
+        static constexpr std::string_view kSilent[] = {
+            "defs",           "title",   "desc",     "metadata", "linearGradient",
+            "radialGradient", "pattern", "clipPath", "mask",     "marker",
+            "symbol",         "style",   "script",   "filter",
+        };
+        if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) {
+            // Not rendered directly (defs' children are templates; the rest are resources
+            // or metadata). TODO(#4, #6): paint servers, clips, masks and use.
+            if (name == "style") warn(n, "", "<style> sheets are not supported yet");
+            return;
+        }
+        ComputedStyle style;
+        compute_style(n, parent_style, style);
+        if (style.display_none) return;
+
+        Transform transform;
+        if (const std::optional<std::string> t = attribute(n, "transform")) {
+            transform = parse_transform_attr(n, *t);
+        }
+
+        if (name == "g" || name == "a") {  // A link renders as a group (SVG 2 §16.3).
+            Group g;
+            g.transform = transform;
+            g.opacity = style.opacity;
+            build_children(n, style, g.children);
+            out.push_back(Node{std::move(g)});
+            return;
+        }
+        if (name == "svg") {
+            // TODO(#6): nested svg viewports (x, y, size, viewBox, clip).
+            warn(n, "", "nested <svg> is not supported yet");
+            return;
+        }
+        std::optional<Path> path;
+        bool fill_allowed = true;
+        if (name == "rect") {
+            path = rect_path(n);
+        } else if (name == "circle") {
+            const double cx = length_attr(n, "cx", LengthAxis::kX, 0.0);
+            const double cy = length_attr(n, "cy", LengthAxis::kY, 0.0);
+            const double r = length_attr(n, "r", LengthAxis::kOther, 0.0);
+            if (r > 0.0) path = ellipse_path(cx, cy, r, r);
+        } else if (name == "ellipse") {
+            path = ellipse_element_path(n);
+        } else if (name == "line") {
+            const auto x1 = static_cast<float>(length_attr(n, "x1", LengthAxis::kX, 0.0));
+            const auto y1 = static_cast<float>(length_attr(n, "y1", LengthAxis::kY, 0.0));
+            const auto x2 = static_cast<float>(length_attr(n, "x2", LengthAxis::kX, 0.0));
+            const auto y2 = static_cast<float>(length_attr(n, "y2", LengthAxis::kY, 0.0));
+            path = PathBuilder().move_to({x1, y1}).line_to({x2, y2}).finish();
+            fill_allowed = false;  // A line has no interior.
+        } else if (name == "polyline" || name == "polygon") {
+            path = poly_path(n, name == "polygon");
+        } else if (name == "path") {
+            if (const std::optional<std::string> d = attribute(n, "d")) {
+                PathDataResult r = parse_path_data(*d);
+                if (r.error_offset) {
+                    warn(n, "d",
+                         "path data error at offset " + std::to_string(*r.error_offset) + ": " +
+                             r.error + " (rendering up to it)");
+                }
+                path = std::move(r.path);
+            }
+        } else {
+            warn(n, "", "<" + std::string(name) + "> is not supported; skipped");
+            return;
+        }
+        if (!path || !style.visible) return;
+        std::optional<Shape> shape = make_shape(std::move(*path), style, fill_allowed);
+        if (!shape) return;
+        if (transform.is_identity() && style.opacity >= 1.0f) {
+            out.push_back(Node{std::move(*shape)});
+            return;
+        }
+        // Shapes carry no transform or opacity: a group holds them (opacity on a shape
+        // composites fill and stroke together, so it is a layer like a group's).
+        Group g;
+        g.transform = transform;
+        g.opacity = style.opacity;
+        g.children.push_back(Node{std::move(*shape)});
+        out.push_back(Node{std::move(g)});
+    }
+
+    std::optional<Path> rect_path(const xmlNode* n) {
+        const double x = length_attr(n, "x", LengthAxis::kX, 0.0);
+        const double y = length_attr(n, "y", LengthAxis::kY, 0.0);
+        const double w = length_attr(n, "width", LengthAxis::kX, 0.0);
+        const double h = length_attr(n, "height", LengthAxis::kY, 0.0);
+        // SVG 2 §10.2: a zero or negative size disables rendering (negative is an error).
+        if (!(w > 0.0) || !(h > 0.0)) return std::nullopt;
+        std::optional<double> rx = optional_length_attr(n, "rx", LengthAxis::kX);
+        std::optional<double> ry = optional_length_attr(n, "ry", LengthAxis::kY);
+        // Negative radii are errors, treated as auto (SVG 1.1 §9.2 and resvg's tests).
+        if (rx && *rx < 0.0) rx.reset();
+        if (ry && *ry < 0.0) ry.reset();
+        // auto: one given → the other equals it (SVG 2 §10.2), then clamp to half the size.
+        if (!rx) rx = ry;
+        if (!ry) ry = rx;
+        const double rxc = std::min(rx.value_or(0.0), w / 2.0);
+        const double ryc = std::min(ry.value_or(0.0), h / 2.0);
+        const Rect r = Rect::from_xywh(static_cast<float>(x), static_cast<float>(y),
+                                       static_cast<float>(w), static_cast<float>(h));
+        if (rxc > 0.0 && ryc > 0.0) {
+            return PathBuilder()
+                .add_round_rect(r, {static_cast<float>(rxc), static_cast<float>(ryc)})
+                .finish();
+        }
+        return PathBuilder().add_rect(r).finish();
+    }
+
+    static std::optional<Path> ellipse_path(double cx, double cy, double rx, double ry) {
+        return PathBuilder()
+            .add_ellipse({static_cast<float>(cx), static_cast<float>(cy)},
+                         {static_cast<float>(rx), static_cast<float>(ry)})
+            .finish();
+    }
+
+    std::optional<Path> ellipse_element_path(const xmlNode* n) {
+        const double cx = length_attr(n, "cx", LengthAxis::kX, 0.0);
+        const double cy = length_attr(n, "cy", LengthAxis::kY, 0.0);
+        std::optional<double> rx = optional_length_attr(n, "rx", LengthAxis::kX);
+        std::optional<double> ry = optional_length_attr(n, "ry", LengthAxis::kY);
+        if (rx && *rx < 0.0) rx.reset();
+        if (ry && *ry < 0.0) ry.reset();
+        // SVG 2 §10.4: auto radii take the other's value.
+        if (!rx) rx = ry;
+        if (!ry) ry = rx;
+        if (!rx || !(*rx > 0.0) || !(*ry > 0.0)) return std::nullopt;
+        return ellipse_path(cx, cy, *rx, *ry);
+    }
+
+    std::optional<Path> poly_path(const xmlNode* n, bool close) {
+        const std::optional<std::string> v = attribute(n, "points");
+        if (!v) return std::nullopt;
+        auto [nums, complete] = detail::parse_number_list(*v);
+        if (!complete) {
+            // SVG 1.1 §9.7.1 error rule: render the points up to the error.
+            warn(n, "points", "invalid points list; rendering up to the error");
+        }
+        if (nums.size() % 2 != 0) nums.pop_back();  // An odd coordinate is dropped.
+        if (nums.size() < 4) return std::nullopt;   // One point draws nothing.
+        PathBuilder b;
+        for (std::size_t i = 0; i + 1 < nums.size(); i += 2) {
+            const Point p{static_cast<float>(nums[i]), static_cast<float>(nums[i + 1])};
+            if (i == 0) {
+                b.move_to(p);
+            } else {
+                b.line_to(p);
+            }
+        }
+        if (close) b.close();
+        return b.finish();
+    }
+
+    std::optional<Paint> resolve_paint(const PaintValue& v, const ComputedStyle& style) const {
+        switch (v.kind) {
+            case PaintValue::Kind::kNone:
+                return std::nullopt;
+            case PaintValue::Kind::kColor:
+                return Paint{SolidPaint{v.color}};
+            case PaintValue::Kind::kCurrentColor:
+                return Paint{SolidPaint{style.color}};
+        }
+        return std::nullopt;
+    }
+
+    std::optional<Shape> make_shape(Path path, const ComputedStyle& style, bool fill_allowed) {
+        Shape shape;
+        if (fill_allowed) {
+            if (std::optional<Paint> p = resolve_paint(style.fill, style)) {
+                shape.fill = FillStyle{std::move(*p), style.fill_rule, style.fill_opacity};
+            }
+        }
+        const double width =
+            detail::resolve_length(style.stroke_width, LengthAxis::kOther, context_);
+        if (std::optional<Paint> p = resolve_paint(style.stroke, style); p && width > 0.0) {
+            StrokeFill stroke;
+            stroke.paint = std::move(*p);
+            stroke.opacity = style.stroke_opacity;
+            stroke.style.width = static_cast<float>(width);
+            stroke.style.cap = style.cap;
+            stroke.style.join = style.join;
+            stroke.style.miter_limit = style.miter_limit;
+            std::vector<float> dashes;
+            for (const Length& d : style.dashes) {
+                dashes.push_back(
+                    static_cast<float>(detail::resolve_length(d, LengthAxis::kOther, context_)));
+            }
+            // Normalised here so every backend sees an even, non-negative pattern or none.
+            stroke.style.dashes = normalize_dashes(dashes);
+            if (!stroke.style.dashes.empty()) {
+                stroke.style.dash_offset = static_cast<float>(
+                    detail::resolve_length(style.dash_offset, LengthAxis::kOther, context_));
+            }
+            shape.stroke = std::move(stroke);
+        }
+        if (!shape.fill && !shape.stroke) return std::nullopt;
+        shape.path = std::make_shared<const Path>(std::move(path));
+        return shape;
+    }
+
+    // The bounds of a group's content in the coordinates `to_root` maps to, strokes included
+    // (half the width on every side, an over-estimate at miters that only matters here).
+    static Rect node_bounds(const Group& g, const Transform& to_parent) {
+        const Transform t = to_parent * g.transform;
+        Rect r = Rect::empty();
+        for (const Node& child : g.children) {
+            if (const Group* cg = std::get_if<Group>(&child.item)) {
+                r = r.joined(node_bounds(*cg, t));
+            } else if (const Shape* s = std::get_if<Shape>(&child.item)) {
+                Rect b = s->path->tight_bounds();
+                if (s->stroke) b = b.outset(s->stroke->style.width / 2.0f);
+                r = r.joined(t.map_rect(b));
+            }
+        }
+        return r;
+    }
+
+    std::string_view text_;
+    const SvgOptions& options_;
+    xmlDoc* doc_;
+    std::vector<std::size_t> line_starts_;
+    std::unordered_map<std::string, const xmlNode*> ids_;
+    std::vector<Diagnostic> diagnostics_;
+    LengthContext context_;
+};
+
+}  // namespace
+
+Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) {
+    if (text.size() > kMaxDocumentBytes) {
+        return make_error(ErrorCode::kLimit,
+                          options.filename + ":1:1: document is larger than the 64 MiB limit");
+    }
+    if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        return make_error(ErrorCode::kLimit, options.filename + ":1:1: document too large");
+    }
+    std::unique_ptr<xmlParserCtxt, ParserCtxtFree> ctxt(xmlNewParserCtxt());
+    if (!ctxt) return make_error(ErrorCode::kLimit, options.filename + ":1:1: out of memory");
+    XmlErrorCapture capture;
+    // Errors go to our handler only (not stderr); restored below. libxml2 keeps the error
+    // handler per thread, but the entity loader is process-wide: parse_svg is not meant to be
+    // called from several threads at once.
+    void* const previous_error_context = xmlStructuredErrorContext;
+    const xmlStructuredErrorFunc previous_error_handler = xmlStructuredError;
+    xmlSetStructuredErrorFunc(&capture, capture_xml_error);
+    const xmlExternalEntityLoader previous_loader = xmlGetExternalEntityLoader();
+    xmlSetExternalEntityLoader(refuse_external_entity);
+    // NOENT expands internal entities (the resvg corpus uses them); NONET forbids fetching.
+    // XML_PARSE_HUGE stays off so libxml2's entity-amplification limits apply. BIG_LINES keeps
+    // element line numbers past 65535 (diagnostic positions).
+    std::unique_ptr<xmlDoc, XmlDocFree> doc(xmlCtxtReadMemory(
+        ctxt.get(), text.data(), static_cast<int>(text.size()), options.filename.c_str(), nullptr,
+        XML_PARSE_NONET | XML_PARSE_NOENT | XML_PARSE_BIG_LINES));
+    const bool well_formed = ctxt->wellFormed != 0;
+    xmlSetExternalEntityLoader(previous_loader);
+    xmlSetStructuredErrorFunc(previous_error_context, previous_error_handler);
+    if (!doc || !well_formed || capture.has_error) {
+        if (!capture.has_error) capture.message = "malformed XML";
+        return make_error(ErrorCode::kParse,
+                          options.filename + ":" + std::to_string(std::max(capture.line, 1)) + ":" +
+                              std::to_string(std::max(capture.column, 1)) + ": " + capture.message);
+    }
+    return Builder(text, options, doc.get()).build();
+}
+
+Result<SvgDocument> load_svg(const std::string& path, SvgOptions options) {
+    std::string text;
+    if (path == "-") {
+        text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+        if (std::cin.bad()) return make_error(ErrorCode::kIo, "<stdin>: read failed");
+    } else {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return make_error(ErrorCode::kIo, path + ": cannot open file");
+        in.seekg(0, std::ios::end);
+        const std::streamoff size = in.tellg();
+        if (size > static_cast<std::streamoff>(kMaxDocumentBytes)) {
+            return make_error(ErrorCode::kLimit,
+                              path + ":1:1: document is larger than the 64 MiB limit");
+        }
+        in.seekg(0, std::ios::beg);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        if (in.bad()) return make_error(ErrorCode::kIo, path + ": read failed");
+        if (options.filename == SvgOptions{}.filename) options.filename = path;
+    }
+    return parse_svg(text, options);
+}
+
+std::optional<Color> parse_svg_color(std::string_view text) { return detail::parse_color(text); }
+
+}  // namespace vellum

@@ -16,19 +16,29 @@ enum class GlContextKind : std::uint8_t {
 
 /// The OpenGL stencil-then-cover renderer (DESIGN.md §3).
 class GlRenderer final : public Renderer {
-public:
+  public:
     /// Creates a context of `kind` and compiles the shaders. Errors: kGl with what failed.
     static Result<std::unique_ptr<GlRenderer>> create(GlContextKind kind = GlContextKind::kOsMesa);
     ~GlRenderer() override;
 
+    /// Renders into a new pixmap. Errors: kInvalid for a size below 1×1, kLimit above the GL
+    /// framebuffer limit (GL_MAX_RENDERBUFFER_SIZE: 16384 on llvmpipe; use render_to_png),
+    /// kGl when a GL call fails.
     Result<Pixmap> render(const Scene& scene, const RenderOptions& options) override;
+
+    /// Renders tile by tile and streams the rows into a PNG at `path` ("-" for stdout), so
+    /// outputs beyond the framebuffer limit or memory (a 40000 px poster) work in bounded
+    /// memory: full-width row bands of at most 48 MiB, each rendered as tiles ≤ 8192 px wide.
+    /// Each tile re-plans the scene (cost grows with the tile count). On error no partial file
+    /// is left behind.
+    Status render_to_png(const Scene& scene, const RenderOptions& options, const std::string& path);
 
     /// GL_RENDERER and GL_VERSION of the context, for reports.
     std::string description() const;
 
     struct Impl;
 
-private:
+  private:
     explicit GlRenderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,5 +41,9 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options =
 
 /// Reads and parses a file ("-" reads stdin).
 Result<SvgDocument> load_svg(const std::string& path, SvgOptions options = {});
+
+/// Parses a CSS colour as SVG's fill accepts it (keywords, #rgb, #rgba, #rrggbb, #rrggbbaa,
+/// rgb()/rgba(), hsl()/hsla()), for the CLI's --background. nullopt when not a colour.
+std::optional<Color> parse_svg_color(std::string_view text);
 
 }  // namespace vellum

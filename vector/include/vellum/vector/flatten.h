@@ -16,7 +16,10 @@ struct ApproximationOptions {
     float tolerance_px = 0.1f;
 };
 
-/// One contour of a flattened path: points [begin, end) of FlatPath::points.
+/// One contour of a flattened path: points [begin, end) of FlatPath::points. Consecutive
+/// points are distinct; a closed contour does not repeat its first point at the end; a
+/// contour of one point is a zero-length subpath ("M p Z" or "M p L p"), which fills ignore
+/// and strokes cap.
 struct Contour {
     std::uint32_t begin = 0;
     std::uint32_t end = 0;
@@ -43,7 +46,9 @@ struct FlatPath {
 /// options.tolerance_px of the polyline: quadratics by the parabola-integral method (R. Levien,
 /// "Flattening quadratic Béziers", 2019), cubics by first approximating them with quadratics
 /// within a share of the tolerance. Zero-length segments are kept out; a subpath made of a lone
-/// point becomes a contour of one point.
+/// point becomes a contour of one point; a trailing bare move gives nothing. Curves are mapped
+/// by their control points, then flattened in device space. At most 65536 segments per curve
+/// (only absurd device sizes reach it, and then the tolerance is not met).
 void flatten(const Path& path, const Transform& to_device, const ApproximationOptions& options,
              FlatPath& out);
 
@@ -51,7 +56,10 @@ void flatten(const Path& path, const Transform& to_device, const ApproximationOp
 /// point pts[0] and ending exactly at pts[2]. The building block of flatten(), the stroker and
 /// the dasher.
 void flatten_quad(const Point (&pts)[3], float tolerance_px, std::vector<Point>& out);
-/// Appends the flattened cubic pts to `out`, without pts[0] and ending exactly at pts[3].
+/// Appends the flattened cubic pts to `out`, without pts[0] and ending exactly at pts[3]. The
+/// cubic is approximated by quadratics within 3 % of the tolerance, then each chord is taken
+/// as long as an exact error bound against those quadratics allows (within ~2 % of the fewest
+/// segments on random cubics; see bench/vector_bench).
 void flatten_cubic(const Point (&pts)[4], float tolerance_px, std::vector<Point>& out);
 
 /// The number of segments flatten() uses for one cubic (device-space control points), exposed

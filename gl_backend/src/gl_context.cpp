@@ -1,0 +1,196 @@
+// OSMesa and EGL contexts. This file includes the platform headers (which pull in GL/gl.h);
+// gl_api.h's glcorearb.h must stay out of it, as the two headers clash.
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/osmesa.h>
+
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include "gl_context.h"
+
+namespace vellum::gl {
+namespace {
+
+ProcAddress osmesa_proc(const char* name) {
+    return reinterpret_cast<ProcAddress>(OSMesaGetProcAddress(name));
+}
+
+ProcAddress egl_proc(const char* name) {
+    return reinterpret_cast<ProcAddress>(eglGetProcAddress(name));
+}
+
+class OsMesaContext final : public Context {
+  public:
+    ~OsMesaContext() override {
+        if (context_ != nullptr) OSMesaDestroyContext(context_);
+    }
+
+    Status init() {
+        // Core profile 3.3 or later; Mesa returns the highest version it has (4.5 on
+        // llvmpipe). No depth or stencil here: they live in the renderer's FBOs.
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_STENCIL_BITS,
+                               0,
+                               OSMESA_ACCUM_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               3,
+                               0};
+        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (context_ == nullptr) {
+            return make_error(ErrorCode::kGl,
+                              "OSMesaCreateContextAttribs failed (no GL 3.3 core profile)");
+        }
+        return make_current();
+    }
+
+    Status make_current() override {
+        // OSMesa needs a colour buffer to make a context current; a 1×1 one suffices since
+        // every draw goes into an FBO.
+        if (!OSMesaMakeCurrent(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
+            return make_error(ErrorCode::kGl, "OSMesaMakeCurrent failed");
+        }
+        return Ok{};
+    }
+
+    GetProcFn get_proc() const override { return &osmesa_proc; }
+
+  private:
+    OSMesaContext context_ = nullptr;
+    unsigned char dummy_[4] = {};
+};
+
+bool has_extension(const char* list, std::string_view name) {
+    if (list == nullptr) return false;
+    std::string_view rest(list);
+    while (!rest.empty()) {
+        const std::size_t space = rest.find(' ');
+        if (rest.substr(0, space) == name) return true;
+        if (space == std::string_view::npos) break;
+        rest.remove_prefix(space + 1);
+    }
+    return false;
+}
+
+class EglContext final : public Context {
+  public:
+    ~EglContext() override {
+        if (display_ == EGL_NO_DISPLAY) return;
+        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+        eglTerminate(display_);
+    }
+
+    Status init() {
+        display_ = open_display();
+        if (display_ == EGL_NO_DISPLAY) {
+            return make_error(ErrorCode::kGl, "no EGL display (device or surfaceless platform)");
+        }
+        if (!eglBindAPI(EGL_OPENGL_API)) {
+            return make_error(ErrorCode::kGl, "eglBindAPI(EGL_OPENGL_API) failed");
+        }
+        // No surface at all: the renderer draws into FBOs. EGL_KHR_no_config_context (Mesa,
+        // NVIDIA) lets the context be made without a config; otherwise any GL config will do.
+        EGLConfig config = EGL_NO_CONFIG_KHR;
+        const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
+        if (!has_extension(extensions, "EGL_KHR_no_config_context")) {
+            const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                                             EGL_PBUFFER_BIT, EGL_NONE};
+            EGLint count = 0;
+            if (!eglChooseConfig(display_, config_attribs, &config, 1, &count) || count < 1) {
+                return make_error(ErrorCode::kGl, "no EGL config with desktop GL");
+            }
+        }
+        const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                          3,
+                                          EGL_CONTEXT_MINOR_VERSION,
+                                          3,
+                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                          EGL_NONE};
+        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
+        if (context_ == EGL_NO_CONTEXT) {
+            return make_error(ErrorCode::kGl, "eglCreateContext (GL 3.3 core) failed");
+        }
+        return make_current();
+    }
+
+    Status make_current() override {
+        if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+            return make_error(ErrorCode::kGl, "eglMakeCurrent without a surface failed");
+        }
+        return Ok{};
+    }
+
+    GetProcFn get_proc() const override { return &egl_proc; }
+
+  private:
+    static EGLDisplay initialize(EGLDisplay display) {
+        if (display == EGL_NO_DISPLAY) return EGL_NO_DISPLAY;
+        EGLint major = 0;
+        EGLint minor = 0;
+        if (!eglInitialize(display, &major, &minor)) return EGL_NO_DISPLAY;
+        return display;
+    }
+
+    // A hardware device first (EGL_EXT_device_enumeration + EGL_EXT_platform_device), skipping
+    // Mesa's software device; then Mesa's surfaceless platform (llvmpipe here).
+    static EGLDisplay open_display() {
+        const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+        auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+            eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        if (get_platform_display == nullptr) return EGL_NO_DISPLAY;
+        if (has_extension(client, "EGL_EXT_platform_device")) {
+            auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(
+                eglGetProcAddress("eglQueryDevicesEXT"));
+            auto query_device_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+                eglGetProcAddress("eglQueryDeviceStringEXT"));
+            EGLint count = 0;
+            if (query_devices != nullptr && query_devices(0, nullptr, &count) && count > 0) {
+                std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+                query_devices(count, devices.data(), &count);
+                for (EGLDeviceEXT device : devices) {
+                    const char* device_ext = query_device_string != nullptr
+                                                 ? query_device_string(device, EGL_EXTENSIONS)
+                                                 : nullptr;
+                    if (has_extension(device_ext, "EGL_MESA_device_software")) continue;
+                    EGLDisplay display =
+                        initialize(get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr));
+                    if (display != EGL_NO_DISPLAY) return display;
+                }
+            }
+        }
+        if (has_extension(client, "EGL_MESA_platform_surfaceless")) {
+            return initialize(
+                get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
+        }
+        return EGL_NO_DISPLAY;
+    }
+
+    EGLDisplay display_ = EGL_NO_DISPLAY;
+    EGLContext context_ = EGL_NO_CONTEXT;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<Context>> create_context(GlContextKind kind) {
+    if (kind == GlContextKind::kEgl) {
+        auto context = std::make_unique<EglContext>();
+        if (Status s = context->init(); !s) return s.error();
+        return std::unique_ptr<Context>(std::move(context));
+    }
+    auto context = std::make_unique<OsMesaContext>();
+    if (Status s = context->init(); !s) return s.error();
+    return std::unique_ptr<Context>(std::move(context));
+}
+
+}  // namespace vellum::gl

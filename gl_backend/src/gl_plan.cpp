@@ -1,0 +1,653 @@
+// The planner (DESIGN.md §3, with the changes the measurements asked for):
+// - Every fill and stroke is flattened to device space (strokes via stroke_to_path, filled
+//   nonzero so translucent strokes blend once).
+// - Stencil modes (msaa, none): one triangle fan per contour into the stencil, then the
+//   bounding rectangle as cover. Paths whose rectangles do not overlap share a batch (one
+//   stencil draw per rule, one cover draw); a path's batch is 1 + the highest batch of earlier
+//   paths it overlaps, tracked on a coarse grid, so painter's order holds.
+// - Analytic: a single triangle draws straight with its exact coverage (no mask). Other paths
+//   get a float mask of ∫ winding per pixel, then a cover applying the fill rule. The mask is
+//   either rasterised on the GPU (each fan triangle's conservative footprint adds the exact
+//   area of triangle ∩ pixel, batched like the stencil) or accumulated on the CPU into a shelf-
+//   packed atlas (accumulate_coverage), which needs no batches at all: the default on llvmpipe,
+//   where it measured several times faster (bench/render_bench.cpp), and the fallback
+//   anywhere for fans that would cover their rectangle many times over (long chords).
+#include "gl_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "vellum/vector/flatten.h"
+#include "vellum/vector/stroke.h"
+
+namespace vellum::gl {
+namespace {
+
+// An integer pixel rectangle [x0, x1) × [y0, y1).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+// The pixels a path can touch: its bounds plus one pixel of AA fringe (a partly covered pixel
+// is at most one pixel outside the bounds after flooring), clipped to the target.
+PixelRect pixel_rect(const Rect& bounds, int width, int height) {
+    if (bounds.is_empty()) return {};
+    const auto clampi = [](float v, int hi) {
+        return static_cast<int>(std::clamp(v, 0.0f, static_cast<float>(hi)));
+    };
+    PixelRect r;
+    r.x0 = clampi(std::floor(bounds.left) - 1.0f, width);
+    r.y0 = clampi(std::floor(bounds.top) - 1.0f, height);
+    r.x1 = clampi(std::ceil(bounds.right) + 1.0f, width);
+    r.y1 = clampi(std::ceil(bounds.bottom) + 1.0f, height);
+    return r;
+}
+
+// A coarse grid of "highest batch touching this cell", so a path's batch is found in
+// O(cells it covers) instead of O(earlier paths). Cells make overlap conservative: two paths in
+// one cell count as overlapping, which costs a batch at worst and never breaks painter's order.
+class BatchGrid {
+  public:
+    BatchGrid(int width, int height) {
+        // 16 px cells, coarser for huge targets so the grid stays ≤ 256 × 256.
+        cell_ = std::max(16, (std::max(width, height) + 255) / 256);
+        cols_ = (width + cell_ - 1) / cell_;
+        rows_ = (height + cell_ - 1) / cell_;
+        any_.assign(static_cast<std::size_t>(cols_ * rows_), 0);
+        mask_.assign(any_.size(), 0);
+    }
+
+    void reset() {
+        std::fill(any_.begin(), any_.end(), 0);
+        std::fill(mask_.begin(), mask_.end(), 0);
+    }
+
+    // Highest batch over r's cells in the "any path" and "mask path" layers.
+    std::pair<int, int> max_over(const PixelRect& r) const {
+        int any = 0;
+        int mask = 0;
+        for_cells(r, [&](std::size_t i) {
+            any = std::max(any, any_[i]);
+            mask = std::max(mask, mask_[i]);
+        });
+        return {any, mask};
+    }
+
+    void mark(const PixelRect& r, int batch, bool uses_mask) {
+        for_cells(r, [&](std::size_t i) {
+            any_[i] = std::max(any_[i], batch);
+            if (uses_mask) mask_[i] = std::max(mask_[i], batch);
+        });
+    }
+
+  private:
+    template <typename F>
+    void for_cells(const PixelRect& r, F&& f) const {
+        const int cx0 = r.x0 / cell_;
+        const int cy0 = r.y0 / cell_;
+        const int cx1 = (r.x1 - 1) / cell_;
+        const int cy1 = (r.y1 - 1) / cell_;
+        for (int cy = cy0; cy <= cy1; ++cy) {
+            for (int cx = cx0; cx <= cx1; ++cx) f(static_cast<std::size_t>(cy * cols_ + cx));
+        }
+    }
+
+    int cell_ = 16, cols_ = 0, rows_ = 0;
+    std::vector<int> any_;
+    std::vector<int> mask_;
+};
+
+// Geometry of one batch while it is being collected; concatenated into Plan::vertices when the
+// segment (the run of paths between layer boundaries) ends.
+// An upper bound on |winding| anywhere: a closed polygon of n edges winds at most n/2 times
+// around a point (a ray meets each edge once and crossings alternate), so sum that over the
+// contours whose bboxes cover each cell of a 16 × 16 grid over the path.
+int winding_bound(const FlatPath& flat) {
+    constexpr int kCells = 16;
+    const Rect b = flat.bounds;
+    const float cw = std::max(b.width(), 1e-3f) / kCells;
+    const float ch = std::max(b.height(), 1e-3f) / kCells;
+    int cells[kCells * kCells] = {};
+    int total = 0;
+    for (const Contour& c : flat.contours) {
+        const int n = static_cast<int>(c.end - c.begin);
+        if (n < 3) continue;
+        const int bound = n / 2;
+        total += bound;
+        Rect box;
+        for (std::uint32_t i = c.begin; i < c.end; ++i) box = box.joined(flat.points[i]);
+        const auto cell = [](float v, float origin, float size) {
+            return std::clamp(static_cast<int>((v - origin) / size), 0, kCells - 1);
+        };
+        const int cx0 = cell(box.left, b.left, cw), cx1 = cell(box.right, b.left, cw);
+        const int cy0 = cell(box.top, b.top, ch), cy1 = cell(box.bottom, b.top, ch);
+        for (int y = cy0; y <= cy1; ++y) {
+            for (int x = cx0; x <= cx1; ++x) cells[y * kCells + x] += bound;
+        }
+    }
+    if (total <= kMaxStencilWinding) return total;
+    return *std::max_element(std::begin(cells), std::end(cells));
+}
+
+struct Builder {
+    const RenderOptions& options;
+    Plan& plan;
+    const PlanConfig& config;
+    BatchGrid grid;
+    std::vector<BatchBuild>& batches;  // batches[k - 1] is batch k of the open segment
+    std::size_t used = 0;              // batches in use (the rest is spare capacity)
+    int page = -1;                     // the open segment's atlas page, if any
+    int shelf_x = 0, shelf_y = 0, shelf_h = 0;
+    FlatPath& flat;  // reused between paths
+    int depth = 0;
+
+    Builder(const RenderOptions& o, Plan& p, const PlanConfig& c)
+        : options(o),
+          plan(p),
+          config(c),
+          grid(o.width_px, o.height_px),
+          batches(p.scratch),
+          flat(p.scratch_flat) {}
+
+    bool analytic() const { return options.antialias == Antialias::kAnalytic; }
+
+    BatchBuild& batch(int index) {
+        const auto n = static_cast<std::size_t>(index);
+        if (n > batches.size()) batches.resize(n);
+        while (used < n) batches[used++].clear();
+        return batches[n - 1];
+    }
+
+    Range append(const std::vector<Vertex>& v) {
+        Range r{static_cast<std::uint32_t>(plan.vertices.size()),
+                static_cast<std::uint32_t>(v.size())};
+        plan.vertices.insert(plan.vertices.end(), v.begin(), v.end());
+        return r;
+    }
+
+    void flush_segment() {
+        for (std::size_t k = 0; k < used; ++k) {
+            BatchBuild& b = batches[k];
+            Step step;
+            step.kind = Step::Kind::kBatch;
+            step.batch.mask_clear = append(b.mask_clear);
+            step.batch.mask_area = append(b.mask_area);
+            step.batch.stencil[0] = append(b.stencil[0]);
+            step.batch.stencil[1] = append(b.stencil[1]);
+            step.batch.cover_stencil = append(b.cover_stencil);
+            step.batch.cover = append(b.cover);
+            if (k == 0 && page >= 0) step.batch.atlas_page = page;
+            if (!step.batch.mask_area.empty()) plan.uses_mask = true;
+            plan.steps.push_back(step);
+        }
+        used = 0;
+        grid.reset();
+        if (page >= 0) {
+            AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
+            p.height = shelf_y + shelf_h;
+            plan.atlas_width = std::max(plan.atlas_width, p.width);
+            plan.atlas_height = std::max(plan.atlas_height, p.height);
+        }
+        page = -1;
+    }
+
+    // Places a w × h rectangle in the open segment's atlas page (shelf packing), or returns
+    // false when the page is full (the caller ends the segment) or the rectangle too large.
+    bool atlas_alloc(int w, int h, int& ax, int& ay) {
+        const int page_w = std::max(kAtlasMinWidth, options.width_px);
+        const int page_h = static_cast<int>(kAtlasPageFloats / static_cast<std::size_t>(page_w));
+        if (w > page_w || h > page_h) return false;
+        if (page < 0) {
+            plan.pages.push_back(AtlasPage{page_w, 0, plan.atlas_data.size()});
+            page = static_cast<int>(plan.pages.size()) - 1;
+            shelf_x = shelf_y = shelf_h = 0;
+        }
+        if (shelf_x + w > page_w) {
+            shelf_y += shelf_h;
+            shelf_x = 0;
+            shelf_h = 0;
+        }
+        if (shelf_y + h > page_h) return false;
+        ax = shelf_x;
+        ay = shelf_y;
+        shelf_x += w;
+        shelf_h = std::max(shelf_h, h);
+        const AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
+        const std::size_t need = p.offset + static_cast<std::size_t>(page_w) *
+                                                static_cast<std::size_t>(shelf_y + shelf_h);
+        if (plan.atlas_data.size() < need) plan.atlas_data.resize(need);
+        return true;
+    }
+
+    static Vertex vertex(Point p, Mode mode, const PremulColor& c) {
+        Vertex v;
+        v.x = p.x;
+        v.y = p.y;
+        v.r = c.r;
+        v.g = c.g;
+        v.b = c.b;
+        v.a = c.a;
+        v.mode = static_cast<float>(mode);
+        return v;
+    }
+
+    static void quad(std::vector<Vertex>& out, const PixelRect& r, Mode mode,
+                     const PremulColor& c) {
+        const auto x0 = static_cast<float>(r.x0), y0 = static_cast<float>(r.y0);
+        const auto x1 = static_cast<float>(r.x1), y1 = static_cast<float>(r.y1);
+        const Point corners[6] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}};
+        for (Point p : corners) out.push_back(vertex(p, mode, c));
+    }
+
+    // The footprint of triangle (a, b, c), each vertex carrying the triangle: the triangle with
+    // its edges pushed out (3 vertices) when no corner is sharp, else the exact ≤ 7-gon.
+    static void footprint(std::vector<Vertex>& out, Point a, Point b, Point c, Mode mode,
+                          const PremulColor& color) {
+        Point poly[8];
+        // Small triangles (fan slivers of short edges): the grown bbox is 4 vertices and at
+        // most a few pixels more than the exact footprint.
+        const float x0 = std::min({a.x, b.x, c.x}) - 0.5f, x1 = std::max({a.x, b.x, c.x}) + 0.5f;
+        const float y0 = std::min({a.y, b.y, c.y}) - 0.5f, y1 = std::max({a.y, b.y, c.y}) + 0.5f;
+        int n = 0;
+        if ((x1 - x0) * (y1 - y0) <= 16.0f) {
+            poly[0] = {x0, y0};
+            poly[1] = {x1, y0};
+            poly[2] = {x1, y1};
+            poly[3] = {x0, y1};
+            n = 4;
+        } else {
+            n = dilated_triangle(a, b, c, poly);
+            if (n == 0) n = triangle_footprint(a, b, c, poly);
+        }
+        for (int i = 1; i + 1 < n; ++i) {
+            for (Point p : {poly[0], poly[i], poly[i + 1]}) {
+                Vertex v = vertex(p, mode, color);
+                v.ax = a.x;
+                v.ay = a.y;
+                v.bx = b.x;
+                v.by = b.y;
+                v.cx = c.x;
+                v.cy = c.y;
+                out.push_back(v);
+            }
+        }
+    }
+
+    // Calls f(pivot, p, q) for each fan triangle of each contour. The pivot is the contour's
+    // bbox centre rather than its first point: any pivot gives the right winding, and a central
+    // one keeps the fan's triangles from overlapping on round shapes (less overdraw).
+    template <typename F>
+    void for_each_fan_triangle(F&& f) const {
+        for (const Contour& contour : flat.contours) {
+            if (contour.end - contour.begin < 3) continue;  // no area
+            Rect box;
+            for (std::uint32_t i = contour.begin; i < contour.end; ++i) {
+                box = box.joined(flat.points[i]);
+            }
+            const Point pivot{0.5f * (box.left + box.right), 0.5f * (box.top + box.bottom)};
+            for (std::uint32_t i = contour.begin; i < contour.end; ++i) {
+                const Point p = flat.points[i];
+                const Point q = flat.points[i + 1 < contour.end ? i + 1 : contour.begin];
+                if (p == q) continue;
+                f(pivot, p, q);
+            }
+        }
+    }
+
+    // A single closed contour of three distinct points: drawn straight with its exact coverage.
+    std::optional<std::array<Point, 3>> as_triangle() const {
+        if (flat.contours.size() != 1) return std::nullopt;
+        const Contour& c = flat.contours[0];
+        std::uint32_t n = c.end - c.begin;
+        if (n == 4 && flat.points[c.begin] == flat.points[c.end - 1]) n = 3;
+        if (n != 3) return std::nullopt;
+        return std::array<Point, 3>{flat.points[c.begin], flat.points[c.begin + 1],
+                                    flat.points[c.begin + 2]};
+    }
+
+    void add_flat(FillRule rule, const PremulColor& color) {
+        if (color.a <= 0.0f) return;
+        const PixelRect rect = pixel_rect(flat.bounds, options.width_px, options.height_px);
+        if (rect.empty()) return;
+        std::size_t contours = 0;
+        for (const Contour& c : flat.contours) contours += (c.end - c.begin >= 3) ? 1 : 0;
+        if (contours == 0) return;
+        auto [any, mask] = grid.max_over(rect);
+
+        if (analytic()) {
+            if (auto tri = as_triangle()) {
+                // No mask: it may share a batch with what it overlaps, as the cover range keeps
+                // scene order.
+                const int index = std::max(1, any);
+                footprint(batch(index).cover, (*tri)[0], (*tri)[1], (*tri)[2],
+                          Mode::kDirectTriangle, color);
+                grid.mark(rect, index, false);
+                return;
+            }
+        }
+        const bool use_mask =
+            analytic() || (rule == FillRule::kNonZero && winding_bound(flat) > kMaxStencilWinding);
+        if (use_mask) {
+            // The fan touches about Σ|triangle area| pixels. Where that is many times the
+            // rectangle (long chords through the middle), accumulate on the CPU instead, at
+            // about one cell per pixel of edge length plus one per pixel of the rectangle.
+            const int w = rect.x1 - rect.x0;
+            const int h = rect.y1 - rect.y0;
+            bool cpu = config.cpu_mask;
+            if (!cpu && static_cast<double>(w) * h > 4096.0) {
+                double fan_area = 0.0;
+                for_each_fan_triangle([&](Point pivot, Point p, Point q) {
+                    fan_area += 0.5 * std::fabs(static_cast<double>(cross(p - pivot, q - pivot)));
+                });
+                cpu = fan_area > 8.0 * static_cast<double>(w) * h;
+            }
+            int ax = 0, ay = 0;
+            if (cpu && !atlas_alloc(w, h, ax, ay)) {
+                // Page full: end the segment (painter's order holds: later steps draw later).
+                flush_segment();
+                any = 0;
+                mask = 0;
+                cpu = atlas_alloc(w, h, ax, ay);
+            }
+            if (cpu) {
+                // Its own texels in the atlas: it only has to draw after what it overlaps.
+                const int index = std::max(1, any);
+                const AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
+                float* dst = plan.atlas_data.data() + p.offset +
+                             static_cast<std::size_t>(ay) * static_cast<std::size_t>(p.width) +
+                             static_cast<std::size_t>(ax);
+                plan.scratch_spans.clear();
+                accumulate_coverage(flat, rect.x0, rect.y0, w, h, plan.scratch_acc, dst,
+                                    static_cast<std::size_t>(p.width), &plan.scratch_spans);
+                std::vector<Vertex>& cover = batch(index).cover;
+                const std::size_t first = cover.size();
+                const Mode mode =
+                    rule == FillRule::kNonZero ? Mode::kAtlasNonZero : Mode::kAtlasEvenOdd;
+                // Cover bands of 4 rows, each only as wide as its non-zero columns: strokes
+                // and curvy fills leave most of their rectangle empty, and every covered
+                // fragment costs a texel fetch and a blend.
+                constexpr int kBand = 4;
+                for (int r = 0; r < h; r += kBand) {
+                    int lo = w, hi = 0;
+                    for (int k = r; k < std::min(h, r + kBand); ++k) {
+                        const auto [a, b] = plan.scratch_spans[static_cast<std::size_t>(k)];
+                        if (a < b) {
+                            lo = std::min(lo, a);
+                            hi = std::max(hi, b);
+                        }
+                    }
+                    if (lo >= hi) continue;
+                    quad(cover,
+                         PixelRect{rect.x0 + lo, rect.y0 + r, rect.x0 + hi,
+                                   rect.y0 + std::min(h, r + kBand)},
+                         mode, color);
+                }
+                for (std::size_t i = first; i < cover.size(); ++i) {
+                    cover[i].ax = static_cast<float>(ax - rect.x0);
+                    cover[i].ay = static_cast<float>(ay - rect.y0);
+                }
+                grid.mark(rect, index, false);
+                return;
+            }
+            // Its mask must not overlap another mask of the batch, and it must draw after
+            // every earlier path it overlaps.
+            const int index = std::max(mask + 1, any);
+            BatchBuild& b = batch(index);
+            quad(b.mask_clear, rect, Mode::kMaskClear, color);
+            for_each_fan_triangle([&](Point pivot, Point p, Point q) {
+                footprint(b.mask_area, pivot, p, q, Mode::kMaskArea, color);
+            });
+            quad(b.cover, rect,
+                 rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd, color);
+            grid.mark(rect, index, true);
+            return;
+        }
+        // Stencil modes: members of a batch never overlap, so their stencil writes and covers
+        // can each go out as one draw.
+        const int index = any + 1;
+        BatchBuild& b = batch(index);
+        std::vector<Vertex>& fan = b.stencil[rule == FillRule::kNonZero ? 0 : 1];
+        for_each_fan_triangle([&](Point pivot, Point p, Point q) {
+            for (Point v : {pivot, p, q}) fan.push_back(vertex(v, Mode::kSolid, color));
+        });
+        quad(b.cover_stencil, rect, Mode::kSolid, color);
+        grid.mark(rect, index, false);
+    }
+
+    static PremulColor paint_color(const Paint& paint, float opacity) {
+        const auto& solid = std::get<SolidPaint>(paint);
+        return solid.color.with_opacity(opacity).premultiplied();
+    }
+
+    void add_shape(const Shape& shape, const Transform& xf) {
+        if (!shape.path || shape.path->empty()) return;
+        if (shape.fill) {
+            flatten(*shape.path, xf, options.approximation, flat);
+            add_flat(shape.fill->rule, paint_color(shape.fill->paint, shape.fill->opacity));
+        }
+        if (shape.stroke && shape.stroke->style.width > 0.0f) {
+            // The stroker works in user units: the device tolerance shrunk by the scale.
+            const double scale = std::max(xf.max_scale(), 1e-9);
+            const auto tolerance =
+                static_cast<float>(static_cast<double>(options.approximation.tolerance_px) / scale);
+            const std::optional<Path> outline =
+                stroke_to_path(*shape.path, shape.stroke->style, tolerance);
+            if (!outline) return;
+            flatten(*outline, xf, options.approximation, flat);
+            // Strokes are filled nonzero, so overlapping parts of one stroke blend once.
+            add_flat(FillRule::kNonZero, paint_color(shape.stroke->paint, shape.stroke->opacity));
+        }
+    }
+
+    // A group: inline when it needs no layer, else rendered into the next layer of the stack
+    // and composited with its opacity.
+    void add_group(const Group& group, const Transform& parent) {
+        const Transform xf = parent * group.transform;
+        if (!group.needs_layer()) {
+            add_children(group, xf);
+            return;
+        }
+        if (!(group.opacity > 0.0f)) return;  // an invisible layer draws nothing
+        flush_segment();
+        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
+        ++depth;
+        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        add_children(group, xf);
+        flush_segment();
+        --depth;
+        std::vector<Vertex> q;
+        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, Mode::kComposite,
+             PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
+        plan.steps.push_back(Step{Step::Kind::kPopLayer, {}, append(q)});
+    }
+
+    void add_children(const Group& group, const Transform& xf) {
+        for (const Node& node : group.children) {
+            if (const auto* shape = std::get_if<Shape>(&node.item)) {
+                add_shape(*shape, xf);
+            } else {
+                add_group(std::get<Group>(node.item), xf);
+            }
+        }
+    }
+};
+
+}  // namespace
+
+int dilated_triangle(Point a, Point b, Point c, Point (&out)[8]) {
+    const float area = cross(b - a, c - a);
+    if (!(std::fabs(area) > 0.0f)) return 0;
+    const Point tri[3] = {a, b, c};
+    // Edge e runs tri[e] → tri[e+1]; its line pushed out: dot(n, x) = dot(n, p) + 0.5(|nx|+|ny|).
+    Point nrm[3];
+    float off[3];
+    for (int e = 0; e < 3; ++e) {
+        const Point d = tri[(e + 1) % 3] - tri[e];
+        nrm[e] = area > 0.0f ? Point{d.y, -d.x} : Point{-d.y, d.x};
+        off[e] = dot(nrm[e], tri[e]) + 0.5f * (std::fabs(nrm[e].x) + std::fabs(nrm[e].y));
+    }
+    for (int k = 0; k < 3; ++k) {
+        // Vertex k lies on edges k−1 and k: intersect their pushed lines (Cramer's rule).
+        const Point n1 = nrm[(k + 2) % 3], n2 = nrm[k];
+        const float o1 = off[(k + 2) % 3], o2 = off[k];
+        const float det = cross(n1, n2);
+        if (det == 0.0f) return 0;
+        const Point v{(o1 * n2.y - o2 * n1.y) / det, (n1.x * o2 - n2.x * o1) / det};
+        // A sharp corner sends its vertex far out (≈ 0.7 px / sin(θ/2)); past 3 px the exact
+        // footprint is cheaper than the spike's extra fragments.
+        const Point dv = v - tri[k];
+        if (!(dot(dv, dv) <= 9.0f)) return 0;
+        out[k] = v;
+    }
+    return 3;
+}
+
+int triangle_footprint(Point a, Point b, Point c, Point (&out)[8]) {
+    const float area = cross(b - a, c - a);
+    if (!(std::fabs(area) > 0.0f)) return 0;  // zero area (or NaN): contributes nothing
+    // Start from the bbox grown by half a pixel, then cut by each edge pushed outwards.
+    Point buf[2][8];
+    const float x0 = std::min({a.x, b.x, c.x}) - 0.5f, x1 = std::max({a.x, b.x, c.x}) + 0.5f;
+    const float y0 = std::min({a.y, b.y, c.y}) - 0.5f, y1 = std::max({a.y, b.y, c.y}) + 0.5f;
+    buf[0][0] = {x0, y0};
+    buf[0][1] = {x1, y0};
+    buf[0][2] = {x1, y1};
+    buf[0][3] = {x0, y1};
+    int n = 4;
+    int cur = 0;
+    const Point tri[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+        const Point p = tri[e];
+        const Point q = tri[(e + 1) % 3];
+        const Point d = q - p;
+        // Outward normal: away from the opposite vertex (its sign follows the orientation).
+        Point nrm{d.y, -d.x};
+        if (area < 0.0f) nrm = -nrm;
+        // The pixel square's support in direction n: 0.5·(|nx| + |ny|).
+        const float offset = 0.5f * (std::fabs(nrm.x) + std::fabs(nrm.y));
+        const auto dist = [&](Point v) { return dot(nrm, v - p) - offset; };
+        // Sutherland–Hodgman against dist ≤ 0; each cut adds at most one point (≤ 7 total).
+        int m = 0;
+        const Point* in = buf[cur];
+        Point* outp = buf[1 - cur];
+        for (int i = 0; i < n; ++i) {
+            const Point s = in[i];
+            const Point t = in[(i + 1) % n];
+            const float ds = dist(s);
+            const float dt = dist(t);
+            // A convex cut adds at most one point; the bound guards against rounding.
+            if (ds <= 0.0f && m < 8) outp[m++] = s;
+            if ((ds <= 0.0f) != (dt <= 0.0f) && m < 8) outp[m++] = lerp(s, t, ds / (ds - dt));
+        }
+        n = m;
+        cur = 1 - cur;
+        if (n < 3) return 0;
+    }
+    for (int i = 0; i < n; ++i) out[i] = buf[cur][i];
+    return n;
+}
+
+namespace {
+
+// Antiderivative of h(u) = clamp(1 − u, 0, 1), as in the shader's edge_area.
+double area_antiderivative(double u) { return u <= 0.0 ? u : (u >= 1.0 ? 0.5 : u - 0.5 * u * u); }
+
+// Area of column [0, 1] right of the segment from x = u0 to x = u1 (relative to the column),
+// per unit of height: the mean of h over the segment.
+double right_share(double u0, double u1) {
+    if (std::max(u0, u1) <= 0.0) return 1.0;
+    if (std::min(u0, u1) >= 1.0) return 0.0;
+    if (std::fabs(u1 - u0) < 1e-9) return std::clamp(1.0 - 0.5 * (u0 + u1), 0.0, 1.0);
+    return (area_antiderivative(u1) - area_antiderivative(u0)) / (u1 - u0);
+}
+
+}  // namespace
+
+void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
+                         std::vector<double>& acc, float* winding, std::size_t stride,
+                         std::vector<std::pair<int, int>>* spans) {
+    // Deltas in double: a row's prefix sum over a thousand columns would drift in float.
+    acc.assign(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height), 0.0);
+    const auto row_stride = static_cast<std::size_t>(width + 1);
+    const auto add_segment = [&](double ax, double ay, double bx, double by) {
+        // Going down only; the sign carries the direction.
+        double sign = 1.0;
+        if (ay > by) {
+            std::swap(ax, bx);
+            std::swap(ay, by);
+            sign = -1.0;
+        }
+        if (by <= 0.0 || ay >= height || ay == by) return;
+        const double slope = (bx - ax) / (by - ay);
+        const int row0 = std::max(0, static_cast<int>(std::floor(ay)));
+        const int row1 = std::min(height - 1, static_cast<int>(std::ceil(by)) - 1);
+        for (int row = row0; row <= row1; ++row) {
+            const double top = std::max(ay, static_cast<double>(row));
+            const double bottom = std::min(by, static_cast<double>(row + 1));
+            const double dy = bottom - top;
+            if (dy <= 0.0) continue;
+            // x at the top and bottom of the row's piece.
+            const double xt = ax + (top - ay) * slope;
+            const double xb = ax + (bottom - ay) * slope;
+            const int c0 = static_cast<int>(std::floor(std::min(xt, xb)));
+            const int c1 = static_cast<int>(std::floor(std::max(xt, xb)));
+            double* line = acc.data() + static_cast<std::size_t>(row) * row_stride;
+            // Column i gets c_i = dy · right_share; columns past c1 get dy. Store differences;
+            // the prefix sum starts at column 0, so columns left of the rectangle (a path
+            // running off the target) fold into its first delta.
+            double previous = 0.0;
+            for (int i = std::max(c0, 0); i <= c1 && i < width; ++i) {
+                const double c = sign * dy * right_share(xt - i, xb - i);
+                line[i] += c - previous;
+                previous = c;
+            }
+            if (c1 + 1 <= width) line[std::max(c1 + 1, 0)] += sign * dy - previous;
+        }
+    };
+    for (const Contour& c : flat.contours) {
+        if (c.end - c.begin < 3) continue;
+        for (std::uint32_t i = c.begin; i < c.end; ++i) {
+            const Point p = flat.points[i];
+            const Point q = flat.points[i + 1 < c.end ? i + 1 : c.begin];
+            add_segment(static_cast<double>(p.x) - x0, static_cast<double>(p.y) - y0,
+                        static_cast<double>(q.x) - x0, static_cast<double>(q.y) - y0);
+        }
+    }
+    for (int row = 0; row < height; ++row) {
+        double sum = 0.0;
+        const double* line = acc.data() + static_cast<std::size_t>(row) * row_stride;
+        float* out = winding + static_cast<std::size_t>(row) * stride;
+        int first = width, last = 0;
+        for (int i = 0; i < width; ++i) {
+            sum += line[i];
+            out[i] = static_cast<float>(sum);
+            // Below 1e-6 a pixel rounds to nothing in 8 bits; it is residue of the sums.
+            if (std::fabs(sum) > 1e-6) {
+                first = std::min(first, i);
+                last = i + 1;
+            }
+        }
+        if (spans != nullptr) {
+            spans->push_back(first < last ? std::pair<int, int>{first, last}
+                                          : std::pair<int, int>{0, 0});
+        }
+    }
+}
+
+void build_plan(const Scene& scene, const RenderOptions& options, Plan& plan,
+                const PlanConfig& config) {
+    plan.vertices.clear();
+    plan.steps.clear();
+    plan.pages.clear();
+    plan.atlas_data.clear();
+    plan.atlas_width = plan.atlas_height = 0;
+    plan.max_layer_depth = 0;
+    plan.uses_mask = false;
+    Builder builder(options, plan, config);
+    builder.add_group(scene.root, options.view);
+    builder.flush_segment();
+}
+
+}  // namespace vellum::gl

@@ -1,0 +1,159 @@
+#pragma once
+
+// The CPU half of the renderer: walks the scene, flattens every fill and stroke to device
+// space, assigns paths to batches and writes all of a frame's geometry into one vertex array,
+// with the draw ranges the GL half issues (gl_renderer.cpp). No GL calls here, so the batching
+// and footprints are testable on their own.
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "vellum/scene/renderer.h"
+#include "vellum/vector/flatten.h"
+#include "vellum/vector/point.h"
+
+namespace vellum::gl {
+
+/// What the one shader does with a vertex's primitive (the `mode` attribute).
+enum class Mode : std::uint8_t {
+    kCoverNonZero = 0,    ///< Reads the float mask: min(|w|, 1) × colour.
+    kCoverEvenOdd = 1,    ///< Reads the float mask: triangle wave of |w| × colour.
+    kDirectTriangle = 2,  ///< Exact coverage of the triangle (a, b, c) × colour, no mask.
+    kSolid = 3,           ///< Colour as is (stencil-mode cover, stencil writes).
+    kComposite = 4,       ///< Layer texture × opacity (colour.a).
+    kMaskArea = 5,        ///< Signed area of triangle (a, b, c) ∩ pixel, into the mask.
+    kMaskClear = 6,       ///< Zero, into the mask (blending off).
+    kAtlasNonZero = 7,    ///< Like kCoverNonZero, reading the CPU atlas at pixel + (ax, ay).
+    kAtlasEvenOdd = 8,    ///< Like kCoverEvenOdd, reading the CPU atlas at pixel + (ax, ay).
+};
+
+/// One vertex of the frame's single vertex buffer. The triangle (a, b, c) is the same on every
+/// vertex of a primitive (read "flat" in the shader).
+struct Vertex {
+    float x = 0.0f, y = 0.0f;
+    float ax = 0.0f, ay = 0.0f, bx = 0.0f, by = 0.0f, cx = 0.0f, cy = 0.0f;
+    float r = 0.0f, g = 0.0f, b = 0.0f, a = 0.0f;
+    float mode = 0.0f;
+};
+
+/// A run of vertices drawn as GL_TRIANGLES.
+struct Range {
+    std::uint32_t first = 0;
+    std::uint32_t count = 0;
+    bool empty() const { return count == 0; }
+};
+
+/// Paths whose device rectangles do not overlap (direct triangles excepted, see gl_plan.cpp),
+/// drawn with one mask pass and one cover pass.
+struct Batch {
+    Range mask_clear;              ///< kMaskClear quads over each mask path's rectangle.
+    Range mask_area;               ///< kMaskArea conservative triangle footprints.
+    std::array<Range, 2> stencil;  ///< Fan triangles, by FillRule (stencil modes).
+    Range cover_stencil;           ///< kSolid bounding quads, stencil test ≠ 0.
+    Range cover;                   ///< Mask covers and direct triangles, in scene order.
+    /// The Plan::pages entry uploaded into the atlas texture before this batch, or −1.
+    int atlas_page = -1;
+};
+
+/// A page of the CPU mask atlas: CPU-accumulated windings of many paths, shelf-packed, rows
+/// top-down, `width` floats a row, at Plan::atlas_data[offset]. Paths in the atlas need no
+/// batching (their masks never share texels), so a whole segment covers in one draw.
+struct AtlasPage {
+    int width = 0;
+    int height = 0;
+    std::size_t offset = 0;
+};
+
+/// Atlas pages hold at most this many floats (64 MiB), and are at least 4096 wide.
+inline constexpr std::size_t kAtlasPageFloats = std::size_t{16} << 20;
+inline constexpr int kAtlasMinWidth = 4096;
+
+/// One step of a frame, in order.
+struct Step {
+    enum class Kind : std::uint8_t { kBatch, kPushLayer, kPopLayer };
+    Kind kind = Kind::kBatch;
+    Batch batch;      ///< kBatch.
+    Range composite;  ///< kPopLayer: the full-target kComposite quad.
+};
+
+/// Geometry of one batch while it is being collected (planner scratch, kept between frames so
+/// its capacity is reused: page faults on fresh memory dominate planning on a VM).
+struct BatchBuild {
+    std::vector<Vertex> mask_clear, mask_area, stencil[2], cover_stencil, cover;
+    void clear() {
+        for (auto* v :
+             {&mask_clear, &mask_area, &stencil[0], &stencil[1], &cover_stencil, &cover}) {
+            v->clear();
+        }
+    }
+};
+
+/// A frame's geometry and steps.
+struct Plan {
+    std::vector<Vertex> vertices;
+    std::vector<Step> steps;
+    std::vector<AtlasPage> pages;
+    /// The atlas pages' windings, back to back.
+    std::vector<float> atlas_data;
+    /// Widest atlas page of the frame (the atlas texture's size), 0 when none.
+    int atlas_width = 0;
+    int atlas_height = 0;
+    /// Deepest layer nesting (0 when no group needs a layer).
+    int max_layer_depth = 0;
+    /// Whether any step uses the float mask (the mask texture is made only then).
+    bool uses_mask = false;
+    /// Planner scratch (see BatchBuild); not part of the result.
+    std::vector<BatchBuild> scratch;
+    FlatPath scratch_flat;
+    std::vector<double> scratch_acc;
+    std::vector<std::pair<int, int>> scratch_spans;
+};
+
+/// The stencil's low 7 bits count winding (bit 7 is reserved for clipping), modulo 128: a point
+/// inside 128 same-direction contours would read as outside. So a nonzero path whose |winding|
+/// bound (gl_plan.cpp) exceeds this goes through the float mask, which has no limit. (Even-odd
+/// needs only the parity bit: no limit.)
+inline constexpr int kMaxStencilWinding = 127;
+
+/// Accumulates the exact signed area coverage (∫ winding over each pixel) of the closed
+/// polygons in `flat` over the pixel rectangle [x0, x0 + width) × [y0, y0 + height), on the CPU:
+/// per edge and row, the area right of the edge goes into a delta buffer whose prefix sum along
+/// the row is the winding integral (the font-rs accumulation, R. Levien 2016; idea only). Used
+/// for every mask on software GL (PlanConfig::cpu_mask), and elsewhere where a GPU fan would
+/// touch far more pixels than the path's rectangle (a 10,000-point star whose fan triangles
+/// each span the disc). `winding` receives height rows of width values, `stride` floats apart; `scratch` is reused
+/// working memory. When `spans` is given it receives, per row, the half-open column range
+/// [first, last) holding every non-zero winding ({0, 0} for an empty row), so the cover can skip
+/// the empty parts of the rectangle.
+void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
+                         std::vector<double>& scratch, float* winding, std::size_t stride,
+                         std::vector<std::pair<int, int>>* spans = nullptr);
+
+/// The triangle (a, b, c) with each edge pushed outwards by 0.5·(|nx| + |ny|): a 3-point
+/// conservative footprint (it holds triangle_footprint's polygon). Returns 0 for a degenerate
+/// triangle or one whose pushed corners move more than 3 px (sharp angles), else 3.
+int dilated_triangle(Point a, Point b, Point c, Point (&out)[8]);
+
+/// How the planner draws the analytic mask.
+struct PlanConfig {
+    /// Accumulate every analytic mask on the CPU (accumulate_coverage) and upload it, instead
+    /// of rasterising fan-triangle footprints: the faster choice on software GL (llvmpipe),
+    /// where each footprint vertex and fragment costs CPU anyway. Paths whose fan would cover
+    /// many times their rectangle use the CPU either way. Default: false.
+    bool cpu_mask = false;
+};
+
+/// Builds the frame for `scene` under `options` (size, view, AA, tolerance).
+void build_plan(const Scene& scene, const RenderOptions& options, Plan& plan,
+                const PlanConfig& config = {});
+
+/// The conservative footprint of triangle (a, b, c): every pixel square that meets the
+/// triangle has its centre inside the returned convex polygon (≤ 7 points; empty for a
+/// degenerate triangle). It is the triangle's Minkowski sum with the pixel square: the edges
+/// pushed out by 0.5·(|nx| + |ny|) intersected with the bbox grown by 0.5. Writes the polygon
+/// into `out` and returns its point count (0 for a zero-area triangle).
+int triangle_footprint(Point a, Point b, Point c, Point (&out)[8]);
+
+}  // namespace vellum::gl

@@ -1,0 +1,125 @@
+#pragma once
+
+// The renderer's one program. Every pass uses it, switched per primitive by the flat `mode`
+// attribute (gl_plan.h's Mode), so no program changes happen inside a frame.
+
+namespace vellum::gl {
+
+inline constexpr const char* kVertexShader = R"glsl(#version 330 core
+layout(location = 0) in vec2 a_pos;
+layout(location = 1) in vec2 a_ta;
+layout(location = 2) in vec2 a_tb;
+layout(location = 3) in vec2 a_tc;
+layout(location = 4) in vec4 a_color;
+layout(location = 5) in float a_mode;
+// Target size in pixels. Device (x, y) maps to window (x, y): device row 0 is GL row 0, so
+// gl_FragCoord is the device position and glReadPixels returns rows top-down already.
+uniform vec2 u_size;
+flat out vec2 v_ta;
+flat out vec2 v_tb;
+flat out vec2 v_tc;
+flat out vec4 v_color;
+flat out int v_mode;
+void main() {
+    gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0);
+    v_ta = a_ta;
+    v_tb = a_tb;
+    v_tc = a_tc;
+    v_color = a_color;
+    v_mode = int(a_mode + 0.5);
+}
+)glsl";
+
+inline constexpr const char* kFragmentShader = R"glsl(#version 330 core
+flat in vec2 v_ta;
+flat in vec2 v_tb;
+flat in vec2 v_tc;
+flat in vec4 v_color;
+flat in int v_mode;
+uniform sampler2D u_mask;   // unit 0: accumulated signed area (R32F)
+uniform sampler2D u_layer;  // unit 1: a finished layer (premultiplied RGBA8)
+uniform sampler2D u_atlas;  // unit 2: CPU-accumulated windings, at pixel + v_ta
+layout(location = 0) out vec4 o_color;
+
+// Antiderivative of h(u) = clamp(1 - u, 0, 1): the share of a unit-wide pixel row lying to the
+// right of x = u.
+float H(float u) {
+    return u <= 0.0 ? u : (u >= 1.0 ? 0.5 : u - 0.5 * u * u);
+}
+
+// Signed area of the part of the unit pixel [0,1]² right of edge a→b, within the edge's
+// y-range (the per-pixel accumulation of font-rs / stb_truetype, in closed form). Summed over a
+// closed polygon it is the integral of the winding number over the pixel.
+float edge_area(vec2 a, vec2 b) {
+    // One direction only, so the two uses of a shared fan edge cancel bit for bit.
+    float s = 1.0;
+    if (a.y > b.y) {
+        vec2 t = a; a = b; b = t;
+        s = -1.0;
+    }
+    float y0 = clamp(a.y, 0.0, 1.0);
+    float y1 = clamp(b.y, 0.0, 1.0);
+    float dy = y1 - y0;
+    if (dy <= 0.0) return 0.0;
+    float slope = (b.x - a.x) / (b.y - a.y);
+    float x0 = a.x + (y0 - a.y) * slope;
+    float x1 = a.x + (y1 - a.y) * slope;
+    float mean;
+    if (max(x0, x1) <= 0.0) {
+        mean = 1.0;  // wholly left of the pixel: the full row counts
+    } else if (min(x0, x1) >= 1.0) {
+        mean = 0.0;  // wholly right of it
+    } else if (abs(x1 - x0) < 1e-4) {
+        mean = clamp(1.0 - 0.5 * (x0 + x1), 0.0, 1.0);  // near vertical: avoid 0/0
+    } else {
+        mean = (H(x1) - H(x0)) / (x1 - x0);
+    }
+    return s * dy * mean;
+}
+
+// Exact signed area of triangle (v_ta, v_tb, v_tc) ∩ pixel `px`.
+float triangle_area(vec2 px) {
+    vec2 a = v_ta - px;
+    vec2 b = v_tb - px;
+    vec2 c = v_tc - px;
+    return edge_area(a, b) + edge_area(b, c) + edge_area(c, a);
+}
+
+// Zero-coverage fragments are discarded: most of a cover rectangle is often empty, and a
+// discarded fragment skips blending (the cost that dominates on llvmpipe).
+vec4 covered(float coverage) {
+    if (coverage <= 0.0) discard;
+    return v_color * coverage;
+}
+
+float even_odd(float w) {
+    return clamp(1.0 - abs(1.0 - mod(abs(w), 2.0)), 0.0, 1.0);
+}
+
+void main() {
+    vec2 px = floor(gl_FragCoord.xy);
+    ivec2 ip = ivec2(px);
+    // Most frequent modes first.
+    if (v_mode == 7) {          // nonzero cover from the atlas
+        o_color = covered(min(abs(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r), 1.0));
+    } else if (v_mode == 2) {   // a triangle drawn straight
+        o_color = covered(min(abs(triangle_area(px)), 1.0));
+    } else if (v_mode == 8) {   // even-odd cover from the atlas
+        o_color = covered(even_odd(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r));
+    } else if (v_mode == 0) {   // nonzero cover
+        o_color = covered(min(abs(texelFetch(u_mask, ip, 0).r), 1.0));
+    } else if (v_mode == 1) {   // even-odd cover: triangle wave
+        o_color = covered(even_odd(texelFetch(u_mask, ip, 0).r));
+    } else if (v_mode == 3) {   // solid (stencil cover)
+        o_color = v_color;
+    } else if (v_mode == 4) {   // layer composite
+        o_color = texelFetch(u_layer, ip, 0) * v_color.a;
+    } else if (v_mode == 5) {   // mask accumulation
+        o_color = vec4(triangle_area(px), 0.0, 0.0, 0.0);
+    } else {                    // mask clear (6)
+        o_color = vec4(0.0);
+    }
+}
+)glsl";
+
+}  // namespace vellum::gl

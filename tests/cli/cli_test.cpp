@@ -1,0 +1,227 @@
+// The vellum executable against the DESIGN.md §6 contract: exit codes 0/1/2, the error
+// message format, no output on error, stdin/stdout, --width scaling, compare.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "vellum/image/png.h"
+
+namespace vellum {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string read_file(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) {
+        if (c == '\'') {
+            q += "'\\''";
+        } else {
+            q += c;
+        }
+    }
+    return q + "'";
+}
+
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::path(VELLUM_TEST_OUT_DIR) / "cli" / info->name();
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+
+    // Runs `vellum ARGS` through the shell (so tests can pipe), capturing stdout and stderr.
+    RunResult run(const std::string& args, const std::string& stdin_file = "") {
+        const fs::path out = dir_ / "stdout";
+        const fs::path err = dir_ / "stderr";
+        std::string cmd = quote(VELLUM_CLI_PATH) + " " + args + " >" + quote(out.string()) + " 2>" +
+                          quote(err.string());
+        if (!stdin_file.empty()) cmd += " <" + quote(stdin_file);
+        const int status = std::system(cmd.c_str());
+        RunResult r;
+        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = read_file(out);
+        r.err = read_file(err);
+        return r;
+    }
+
+    static std::string fixture(const std::string& name) {
+        return std::string(VELLUM_FIXTURES_DIR) + "/svg/" + name;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+    const RunResult v = run("--version");
+    EXPECT_EQ(v.exit_code, 0);
+    EXPECT_EQ(v.out.rfind("vellum ", 0), 0u) << v.out;
+    const RunResult h = run("--help");
+    EXPECT_EQ(h.exit_code, 0);
+    EXPECT_NE(h.out.find("vellum render INPUT -o OUTPUT.png"), std::string::npos);
+    EXPECT_NE(h.out.find("vellum compare A.png B.png"), std::string::npos);
+}
+
+TEST_F(Cli, BadUsageExitsTwo) {
+    for (const char* args :
+         {"", "frobnicate", "render", "render in.svg", "render in.svg -o x.png --backend vulkan",
+          "render in.svg -o x.png --width 10 --zoom 2", "render in.svg -o x.png --width -3",
+          "render in.svg -o x.png --bogus", "render in.svg -o x.png --background notacolour",
+          "compare a.png"}) {
+        const RunResult r = run(args);
+        EXPECT_EQ(r.exit_code, 2) << args;
+        EXPECT_EQ(r.err.rfind("vellum: error: ", 0), 0u) << args << ": " << r.err;
+        EXPECT_NE(r.err.find("--help"), std::string::npos) << args;
+    }
+}
+
+TEST_F(Cli, RendersWithCairo) {
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
+                            quote(png.string()) + " --backend cairo");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    Result<Pixmap> img = read_png(png.string());
+    ASSERT_TRUE(img.ok()) << img.error().message;
+    EXPECT_EQ(img->width(), 200);
+    EXPECT_EQ(img->height(), 100);
+    // Pixel probes far from edges hold under any antialiasing: exactly the fill, exactly
+    // the transparent background.
+    EXPECT_EQ(img->at(50, 50), (Rgba8{0, 128, 0, 255}));
+    EXPECT_EQ(img->at(150, 50), (Rgba8{0, 0, 0, 0}));
+}
+
+TEST_F(Cli, WidthKeepsAspectAndBackgroundPaints) {
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
+                            quote(png.string()) + " --backend cairo --width 51 --background white");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    Result<Pixmap> img = read_png(png.string());
+    ASSERT_TRUE(img.ok());
+    EXPECT_EQ(img->width(), 51);
+    EXPECT_EQ(img->height(), 26);  // round(51 · 100 / 200) = round(25.5)
+    EXPECT_EQ(img->at(45, 13), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(img->at(5, 13), (Rgba8{0, 128, 0, 255}));
+}
+
+TEST_F(Cli, MalformedInputExitsOneWithPositionAndNoOutput) {
+    const fs::path png = dir_ / "out.png";
+    const std::string input = fixture("malformed-unclosed-tag.svg");
+    const RunResult r =
+        run("render " + quote(input) + " -o " + quote(png.string()) + " --backend cairo");
+    EXPECT_EQ(r.exit_code, 1);
+    // "vellum: error: FILE:LINE:COL: what"
+    const std::string prefix = "vellum: error: " + input + ":3:";
+    EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+}
+
+TEST_F(Cli, MissingInputExitsOne) {
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote((dir_ / "absent.svg").string()) + " -o " +
+                            quote(png.string()) + " --backend cairo");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("vellum: error: ", 0), 0u);
+    EXPECT_FALSE(fs::exists(png));
+}
+
+TEST_F(Cli, UnwritableOutputExitsOne) {
+    const RunResult r =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " +
+            quote((dir_ / "no" / "such" / "dir.png").string()) + " --backend cairo");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("vellum: error: ", 0), 0u);
+}
+
+TEST_F(Cli, StdinToStdout) {
+    const RunResult r = run("render - -o - --backend cairo", fixture("solid-rect.svg"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    Result<Pixmap> img = decode_png(std::span<const std::uint8_t>(
+        reinterpret_cast<const std::uint8_t*>(r.out.data()), r.out.size()));
+    ASSERT_TRUE(img.ok()) << img.error().message;
+    EXPECT_EQ(img->width(), 200);
+    // Errors on stdin are reported as <stdin>.
+    const RunResult bad =
+        run("render - -o - --backend cairo", fixture("malformed-unclosed-tag.svg"));
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_EQ(bad.err.rfind("vellum: error: <stdin>:3:", 0), 0u) << bad.err;
+    EXPECT_TRUE(bad.out.empty());
+}
+
+TEST_F(Cli, VerboseWarnsWithPositions) {
+    const fs::path png = dir_ / "out.png";
+    const std::string input = fixture("unsupported-element.svg");
+    const RunResult quiet =
+        run("render " + quote(input) + " -o " + quote(png.string()) + " --backend cairo");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+    const RunResult r =
+        run("render " + quote(input) + " -o " + quote(png.string()) + " --backend cairo --verbose");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.err.find("vellum: warning: " + input + ":2:3: <blink>"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("vellum: warning: " + input + ":3:32: invalid fill"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::exists(png));
+}
+
+TEST_F(Cli, FontFlagsAreAccepted) {
+    const fs::path png = dir_ / "out.png";
+    const RunResult r =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(png.string()) +
+            " --backend cairo --skip-system-fonts --font-dir /nonexistent "
+            "--font-family 'Noto Serif' --serif-family 'Noto Serif' "
+            "--sans-serif-family 'Noto Sans' --cursive-family Yellowtail "
+            "--fantasy-family 'Sedgwick Ave Display' --monospace-family "
+            "'Noto Mono'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(Cli, CompareReportsStats) {
+    const fs::path a = dir_ / "a.png";
+    const fs::path b = dir_ / "b.png";
+    ASSERT_EQ(run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(a.string()) +
+                  " --backend cairo")
+                  .exit_code,
+              0);
+    ASSERT_EQ(run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(b.string()) +
+                  " --backend cairo --background white")
+                  .exit_code,
+              0);
+    const RunResult same = run("compare " + quote(a.string()) + " " + quote(a.string()));
+    EXPECT_EQ(same.exit_code, 0);
+    EXPECT_NE(same.out.find("max_channel_diff=0 "), std::string::npos) << same.out;
+    const fs::path diff = dir_ / "diff.png";
+    const RunResult differ = run("compare " + quote(a.string()) + " " + quote(b.string()) +
+                                 " --json --diff " + quote(diff.string()));
+    EXPECT_EQ(differ.exit_code, 0);
+    EXPECT_NE(differ.out.find("\"max_channel_diff\": 255"), std::string::npos) << differ.out;
+    // Half the image (the transparent half turned white) differs.
+    EXPECT_NE(differ.out.find("\"pixels_over_threshold\": 10000"), std::string::npos) << differ.out;
+    EXPECT_TRUE(fs::exists(diff));
+    const RunResult missing = run("compare " + quote(a.string()) + " /nonexistent.png");
+    EXPECT_EQ(missing.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace vellum

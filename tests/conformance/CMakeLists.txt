@@ -1,0 +1,30 @@
+# The resvg conformance corpus (../shared/conformance), scored by its compare.py rule. Each test
+# skips (exit 77) when the shared folder is absent.
+find_package(Python3 COMPONENTS Interpreter)
+
+# vellum_conformance_test(NAME SET set BACKEND backend MIN_MATCHES n): passes when at least n
+# tests of sets/<set>.txt match when rendered with --backend <backend>.
+function(vellum_conformance_test name)
+    cmake_parse_arguments(ARG "" "SET;BACKEND;MIN_MATCHES" "" ${ARGN})
+    if(NOT Python3_Interpreter_FOUND)
+        return()
+    endif()
+    add_test(NAME ${name}
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_conformance.py
+            --shared ${VELLUM_SHARED_DIR}
+            --vellum $<TARGET_FILE:vellum>
+            --backend ${ARG_BACKEND}
+            --set ${ARG_SET}
+            --min-matches ${ARG_MIN_MATCHES}
+            --workdir ${CMAKE_BINARY_DIR}/test-out/${name}
+            --jobs 2)
+    set_tests_properties(${name} PROPERTIES
+        LABELS conformance
+        SKIP_RETURN_CODE 77
+        TIMEOUT 900)
+endfunction()
+
+# 198 tests; rsvg-convert matches 189. What still fails and why is in the svg helper's notes:
+# Cairo's curve stroker (2), dashes with zero gaps (1), and three where we follow the SVG 2
+# specification over resvg (Q/vw/vh/vi/vb units, negative stroke-width).
+vellum_conformance_test(conformance_geom_cairo SET geom BACKEND cairo MIN_MATCHES 190)

@@ -1,0 +1,6 @@
+vellum_test(image_tests
+    SOURCES
+        png_test.cpp
+        diff_test.cpp
+    DEPS vellum::image PNG::PNG
+    LABEL image)

@@ -1,0 +1,6 @@
+vellum_test(svg_tests
+    SOURCES
+        path_data_test.cpp
+        svg_test.cpp
+    DEPS vellum::svg_internal
+    LABEL svg)
