@@ -31,8 +31,8 @@ struct Error {
 /// A value or an error. The library never throws; fallible calls return this.
 template <typename T>
 class [[nodiscard]] Result {
-public:
-    Result(T value) : storage_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  public:
+    Result(T value) : storage_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
     Result(Error error) : storage_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
 
     /// True when the result holds a value.
@@ -63,7 +63,7 @@ public:
         return std::get<1>(storage_);
     }
 
-private:
+  private:
     std::variant<T, Error> storage_;
 };
 

@@ -9,7 +9,7 @@ namespace vellum {
 /// tolerance, antialias) and never relying on Cairo's defaults (DESIGN.md §4). Strokes use
 /// Cairo's own stroker, so comparisons against the GL backend also check Vellum's stroker.
 class CairoRenderer final : public Renderer {
-public:
+  public:
     Result<Pixmap> render(const Scene& scene, const RenderOptions& options) override;
 };
 

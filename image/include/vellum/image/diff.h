@@ -27,8 +27,9 @@ struct DiffStats {
 
     /// pixels_over_threshold as a percentage of pixel_count.
     double percent_over() const {
-        return pixel_count == 0 ? 0.0 : 100.0 * static_cast<double>(pixels_over_threshold) /
-                                            static_cast<double>(pixel_count);
+        return pixel_count == 0 ? 0.0
+                                : 100.0 * static_cast<double>(pixels_over_threshold) /
+                                      static_cast<double>(pixel_count);
     }
 };
 

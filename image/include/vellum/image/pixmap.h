@@ -16,7 +16,7 @@ struct Rgba8 {
 /// An image: premultiplied RGBA8, rows top to bottom, tightly packed (stride = 4·width).
 /// Default: the 0×0 image.
 class Pixmap {
-public:
+  public:
     Pixmap() = default;
     /// A width×height image filled with transparent black. Sizes must be ≥ 0.
     Pixmap(int width, int height);
@@ -43,7 +43,7 @@ public:
     /// Sets every pixel to c.
     void fill(Rgba8 c);
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     std::vector<Rgba8> pixels_;

@@ -27,7 +27,7 @@ Result<std::vector<std::uint8_t>> encode_png(const Pixmap& pixmap);
 /// Writes a PNG a band of rows at a time, so an image far larger than memory can be written
 /// (the GL backend's tiled output). Rows are premultiplied RGBA8 of the declared width.
 class PngStreamWriter {
-public:
+  public:
     PngStreamWriter() = default;
     ~PngStreamWriter();
     PngStreamWriter(const PngStreamWriter&) = delete;
@@ -41,7 +41,7 @@ public:
     /// file.
     Status finish();
 
-private:
+  private:
     struct State;
     State* state_ = nullptr;
 };

@@ -15,7 +15,7 @@ namespace vellum {
 ///   canvas.fill(path, SolidPaint{Color{1, 0, 0, 1}});
 ///   Scene scene = canvas.finish();
 class Canvas {
-public:
+  public:
     /// A canvas for a document of width × height user units.
     Canvas(float width, float height);
 
@@ -46,7 +46,7 @@ public:
     /// The recorded scene; open saves are closed. The canvas is left empty.
     Scene finish();
 
-private:
+  private:
     struct Frame {
         Group group;  // Collects children when this frame is a layer.
         Transform transform;

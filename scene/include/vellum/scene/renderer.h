@@ -10,8 +10,6 @@
 
 namespace vellum {
 
-
-
 /// Antialiasing mode.
 enum class Antialias : std::uint8_t {
     kAnalytic,  ///< Exact area coverage (Cairo-grade). Default.
@@ -37,7 +35,7 @@ struct RenderOptions {
 /// A backend that turns a Scene into pixels. Implementations: the GL stencil renderer
 /// (gl_backend/) and the Cairo reference (cairo_ref/).
 class Renderer {
-public:
+  public:
     virtual ~Renderer() = default;
     /// Renders `scene` into a new premultiplied pixmap of options.width_px × options.height_px.
     virtual Result<Pixmap> render(const Scene& scene, const RenderOptions& options) = 0;

@@ -18,10 +18,14 @@ enum class Verb : std::uint8_t { kMove, kLine, kQuad, kCubic, kClose };
 constexpr int point_count(Verb v) {
     switch (v) {
         case Verb::kMove:
-        case Verb::kLine: return 1;
-        case Verb::kQuad: return 2;
-        case Verb::kCubic: return 3;
-        case Verb::kClose: return 0;
+        case Verb::kLine:
+            return 1;
+        case Verb::kQuad:
+            return 2;
+        case Verb::kCubic:
+            return 3;
+        case Verb::kClose:
+            return 0;
     }
     return 0;
 }
@@ -41,7 +45,7 @@ constexpr bool is_inside(int winding, FillRule rule) {
 /// (PathBuilder guarantees it); all points are finite. Made only by PathBuilder or by path
 /// operations, so no half-valid path exists.
 class Path {
-public:
+  public:
     /// The empty path.
     Path() = default;
 
@@ -65,7 +69,7 @@ public:
 
     friend bool operator==(const Path&, const Path&) = default;
 
-private:
+  private:
     friend class PathBuilder;
     std::vector<Verb> verbs_;
     std::vector<Point> points_;

@@ -12,7 +12,7 @@ namespace vellum {
 /// builder: later calls are ignored and finish() returns nullopt. Calls chain:
 ///   auto path = PathBuilder().move_to({0, 0}).line_to({10, 0}).close().finish();
 class PathBuilder {
-public:
+  public:
     PathBuilder() = default;
 
     /// Starts a new subpath at p. Consecutive moves collapse into the last one.
@@ -52,7 +52,7 @@ public:
     /// close or line is kept, so zero-length subpaths can draw caps). Leaves the builder empty.
     std::optional<Path> finish();
 
-private:
+  private:
     bool check(Point p);
     void ensure_subpath();
 

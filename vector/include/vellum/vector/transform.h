@@ -12,7 +12,7 @@ namespace vellum {
 ///   y' = b·x + d·y + f
 /// Stored in double so long chains of composition stay accurate. Default: identity.
 class Transform {
-public:
+  public:
     constexpr Transform() = default;
     constexpr Transform(double a, double b, double c, double d, double e, double f)
         : a_(a), b_(b), c_(c), d_(d), e_(e), f_(f) {}
@@ -63,7 +63,7 @@ public:
 
     friend bool operator==(const Transform&, const Transform&) = default;
 
-private:
+  private:
     double a_ = 1, b_ = 0, c_ = 0, d_ = 1, e_ = 0, f_ = 0;
 };
 
