@@ -1,6 +1,7 @@
-// Stroker tests: a seeded property (the nonzero fill of the stroke is exactly the set of points
-// within width/2 of the path, for round joins and caps) plus examples for every join, cap and
-// degenerate case.
+// Stroker tests: seeded properties (the nonzero fill of the stroke is exactly the set of points
+// within width/2 of the path, for round joins and caps; on smooth paths that cover themselves
+// once the winding is exactly 0 or 1, as analytic coverage needs), one outline per subpath and
+// its size, plus examples for every join, cap and degenerate case.
 
 #include "vellum/vector/stroke.h"
 
@@ -534,10 +535,6 @@ TEST(Stroke, SmoothStrokeWindsExactlyOnce) {
             if (w != (d < h ? 1 : 0) && ++failures <= 3) {
                 ADD_FAILURE() << "point (" << p.x << ", " << p.y << ") distance " << d
                               << " winding " << w;
-                if (getenv("STROKER2_DBG")) {
-                    for (Point q : path.points()) printf("P %.5f %.5f\n", double(q.x), double(q.y));
-                    for (Point q : stroke->points()) if (distance(q, p) < 2*h) printf("S %.5f %.5f\n", double(q.x), double(q.y));
-                }
             }
         }
         EXPECT_EQ(failures, 0);

@@ -18,14 +18,15 @@
 
 // The stroker emits each subpath as one outline, as Cairo and Skia do (ideas only, nothing
 // copied): the right offset forward, the end cap, the left offset backward, the start cap; a
-// closed subpath gives the right offset loop and the reversed left offset loop. Smooth vertices
-// inside a flattened curve are offset to the crossing of the two chords' offset lines, so the
-// nonzero winding is exactly 1 inside the stroke wherever the curve is gentler than h; where it
-// is not (tight curves, cusps, sharp inner corners on short chords) the inner side runs
-// through the vertex (the pivot), which keeps the nonzero fill exact however the path folds.
-// See "Emission" below for why the winding is never negative. Analytic-coverage rendering sums
-// the winding over each pixel, so the single outline also keeps boundary pixels right where a
-// union of overlapping pieces would count the overlap twice.
+// closed subpath gives the right offset loop and the reversed left offset loop. At a smooth
+// vertex of a flattened curve the outer side takes the miter point of the two chords' offsets
+// (a round arc where that would overshoot) and the inner side the point at h along the curve's
+// normal, so the nonzero winding is exactly 1 inside the stroke wherever the curve is gentler
+// than h. Where it is not (tight curves, cusps, sharp inner corners on short chords) the inner
+// side runs through the vertex (the pivot), which keeps the nonzero fill exact however the path
+// folds. See "Emission" below for why the winding is never negative. Analytic-coverage
+// rendering sums the winding over each pixel, so a single outline keeps boundary pixels right
+// where a union of overlapping pieces would count the overlap twice.
 
 namespace vellum {
 namespace {
@@ -271,12 +272,15 @@ class Stroker {
     // pieces do not overlap, exactly 1: the analytic coverage mask sums the winding, so an
     // overlap on the boundary would darken it.
     //
-    // At each vertex and side the offset is either one merged point — the crossing of the two
-    // chords' offset lines, the miter point (on the inner side when each chord keeps room for
-    // it, so the neighbouring pieces only touch), on the cap face at a cap — or, where it does
-    // not fit (a curve tighter than h, a cusp, a sharp inner corner on a short chord), the
-    // route through the pivot (DESIGN.md §2), which is the old union of pieces and stays exact
-    // under nonzero however the path folds.
+    // At each vertex and side the offset is either one merged point — on the inner side of a
+    // smooth vertex the point at h along the estimated normal, of a corner the crossing of the
+    // two chords' offset lines, at a cap the chord's offset line meeting the cap face; on the
+    // outer side a miter tip or the join's points — or, where a merged point does not fit
+    // (its chord pieces would fold: a curve tighter than h, a cusp, a sharp inner corner on a
+    // short chord), the route through the pivot (DESIGN.md §2), which is the old union of
+    // pieces and stays exact under nonzero however the path folds. Each merged inner point
+    // leaves its pieces' union what the pivot route's rectangles covered, within the curve
+    // tolerance, so coverage never loses a point within h of the path.
 
     /// The offset of unit direction d on side s (+1 left, -1 right) from v.
     Point offset(Point v, Point d, float s) const { return v + perp(d) * (s * half_); }
@@ -375,13 +379,40 @@ class Stroker {
         const Point b = dirs_.back();
         const float c = cross(a, b);
         const float d = dot(a, b);
-        if (all_inner && end == VertexEnd::kJoin && 1.0f + d > 1e-6f) {
-            // The miter point of the two chords' offset lines, h·tan(turn/2) back along a and
-            // forward along b (the offsets meet there, so the chord pieces only touch).
+        // Which merged point to try depends on the geometry only, never on the room, so the
+        // first pass (no output) and the second choose alike and a vertex never takes more
+        // than it announced.
+        const float turn = std::atan2(c, d);
+        const float share = len_in_ + len_out_ > 0.0f ? len_in_ / (len_in_ + len_out_) : 0.5f;
+        const Point t = rotated(a, turn * share);
+        // The normal point's inner edges run h·cos α from the chords (α between t and a chord)
+        // instead of h: allowed while h (1 - cos α) stays within the curve tolerance. That
+        // fails where the curve is tighter than about h (the inner offset folds there) or the
+        // flattener's points hug a sharp bend.
+        const float min_cos = 1.0f - curve_tolerance_ / half_;
+        const bool normal_ok = dot(t, a) >= min_cos && dot(t, b) >= min_cos;
+        if (all_inner && end == VertexEnd::kJoin && m == 1 && styled_[1] == 0 && normal_ok) {
+            // A smooth vertex (inside a curve, or where segments meet tangentially): the inner
+            // offset goes along the curve's normal, the tangent estimated by splitting the
+            // turn in proportion to the chords (exact for points on a circle: a chord makes
+            // half its arc's angle with the tangent). Each chord then loses h·sin of its own
+            // half angle, about h / 2R of its length, so neighbouring pieces fit however
+            // unevenly the flattener spaced the points; the miter point would take
+            // h·tan(turn/2) from both chords, too much for a short chord beside a long one.
+            const float back = s * half_ * cross(a, t);
+            const float fwd = s * half_ * cross(t, b);
+            if (back >= 0.0f && fwd >= 0.0f && back <= room_in && fwd <= room_out) {
+                if (out_or_null) push(*out_or_null, offset(v, t, s));
+                return {back, fwd};
+            }
+        } else if (all_inner && end == VertexEnd::kJoin && 1.0f + d > 1e-6f) {
+            // A corner: the miter point of the two chords' offset lines, h·tan(turn/2) back
+            // along a and forward along b (the offsets meet there, so the pieces only touch).
             const float take = s * half_ * c / (1.0f + d);
             if (take >= 0.0f && take <= room_in && take <= room_out) {
-                if (out_or_null)
+                if (out_or_null) {
                     push(*out_or_null, v + (perp(a) + perp(b)) * (s * half_ / (1.0f + d)));
+                }
                 return {take, take};
             }
         } else if (all_inner && (end == VertexEnd::kStartCap || end == VertexEnd::kEndCap) &&
@@ -444,13 +475,19 @@ class Stroker {
         }
     }
 
-    /// A join whose styled turns are all straight (segments meeting tangentially, an S-bend
+    /// A join whose styled turns are all negligible (segments meeting tangentially, an S-bend
     /// between curves) is a smooth vertex of the chord polyline: one smooth turn from the
     /// arriving chord to the leaving one. Offsetting the polyline there keeps the curve error;
     /// splitting it into turns of opposite sides would route both sides through the pivot.
     void collapse_smooth() {
         for (std::size_t k = 1; k < dirs_.size(); ++k) {
-            if (styled_[k] != 0 && !straight(dirs_[k - 1], dirs_[k])) return;
+            if (styled_[k] == 0) continue;
+            // A corner so slight that every join style is within a tenth of the arc tolerance
+            // of the others (a bevel cuts h (1 - cos(turn/2)) off the miter): the tangents of
+            // curves meant to meet smoothly differ by float error in their control points.
+            const float d = dot(dirs_[k - 1], dirs_[k]);
+            const float cos_half = std::sqrt(std::max(0.5f * (1.0f + d), 0.0f));
+            if (!(d > 0.0f && half_ * (1.0f - cos_half) <= 0.1f * arc_tolerance_)) return;
         }
         const Point out_dir = dirs_.back();
         dirs_.resize(1);
@@ -508,6 +545,9 @@ class Stroker {
             gather(chord_dir_[i - 1], i, chord_dir_[i]);
         }
         if (end == VertexEnd::kJoin) collapse_smooth();
+        const std::size_t in = (i + chords - 1) % chords;
+        len_in_ = closed || i > 0 ? chord_len_[in] : 0.0f;
+        len_out_ = closed || i + 1 < count ? chord_len_[i] : 0.0f;
         return end;
     }
 
@@ -744,6 +784,8 @@ class Stroker {
         float fwd[2] = {0.0f, 0.0f};
     };
     std::vector<Want> want_;
+    float len_in_ = 0.0f;   // the current vertex's arriving chord length (0 at a start cap)
+    float len_out_ = 0.0f;  // its leaving chord length (0 at an end cap)
 };
 
 }  // namespace

@@ -48,10 +48,12 @@ struct StrokeStyle {
 /// The dash pattern in `style` is applied first. Returns nullopt when nothing would be drawn
 /// (zero width, empty path, butt caps on zero-length subpaths only).
 ///
-/// Each segment's outline is oriented so that the stroke's winding is positive everywhere it
-/// covers; joins route the inner side through the join point (the pivot), so the nonzero fill
-/// of the result is exactly the set of points within width/2 of the path, plus the joins and
-/// caps.
+/// Each subpath becomes one outline (open: one closed contour — right offset forward, end cap,
+/// left offset back, start cap; closed: an outer and an inner loop), so that on smooth paths the
+/// winding is exactly 1 inside and the analytic coverage mask never counts a boundary pixel
+/// twice. Joins put the style's join on the outer side and route the inner side through the
+/// join point (the pivot) where the offsets would fold back (tight curves, cusps, sharp inner
+/// corners); those strips wind twice, which the nonzero rule absorbs.
 std::optional<Path> stroke_to_path(const Path& path, const StrokeStyle& style, float tolerance);
 
 }  // namespace vellum
