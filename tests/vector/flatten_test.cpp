@@ -185,6 +185,31 @@ TEST(FlattenCubic, DegenerateCurvesStayWithinTolerance) {
     }
 }
 
+// Near-cusp cubics (control points swapped across the chord, so the curve nearly stops and
+// turns): where the closed-form parabola integral underestimates chord errors most, so where a
+// one-pass placement without the exact check overshoots the tolerance. Seeded and small.
+TEST(FlattenCubic, NearCuspCubicsStayWithinTolerance) {
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<float> jitter(-3.0f, 3.0f);
+    std::uniform_real_distribution<float> tol_dist(0.05f, 0.5f);
+    for (int i = 0; i < 60; ++i) {
+        const Point p0 = random_point(rng, 0, 50), p3 = random_point(rng, 150, 200);
+        // A cusp sits where p1 - p0 and p3 - p2 are mirror images about the chord; jitter
+        // moves it to either side (small loop or sharp near-cusp).
+        const Point c[4] = {p0,
+                            {p3.x + jitter(rng), p3.y + jitter(rng)},
+                            {p0.x + jitter(rng), p0.y + jitter(rng)},
+                            p3};
+        const float tol = tol_dist(rng);
+        std::vector<Point> out;
+        flatten_cubic(c, tol, out);
+        ASSERT_FALSE(out.empty());
+        EXPECT_EQ(out.back(), c[3]);
+        const double err = max_error(c[0], out, [&](double s) { return eval_cubic(c, s); });
+        ASSERT_LE(err, double{tol} + kEpsilon) << "case " << i;
+    }
+}
+
 // The requirement: at most 1.1× the fewest segments that meet the tolerance. The +1
 // allows for rounding: both counts are whole numbers, and the greedy walk's last segment is
 // usually a fraction of a full one, which our count (a rounded-up integral) cannot share.

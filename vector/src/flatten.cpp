@@ -3,9 +3,12 @@
 // parabola y = x², where the segment density that keeps the chord error at the tolerance is
 // proportional to (1 + 4x²)^(-1/4), integrate that density in closed-form approximation and
 // place the vertices at equal steps of the integral; the count is then checked against the
-// exact chord errors of the parabola. Cubics are first approximated by quadratics within a
-// share of the tolerance (as kurbo/vello do); the chain of quadratics is then walked greedily
-// in the integral's parametrisation, each chord as long as its exact error bound allows.
+// exact chord errors of the parabola. Cubics are first approximated by quadratics within 3 %
+// of the tolerance (as kurbo/vello do, with a smaller share); the chain gets one segment count
+// from the summed integrals and its vertices in one pass (kurbo/vello's scheme), checked once
+// against an exact chord error bound; cubics failing that check (about 30 % of random ones)
+// are walked greedily in the integral's parametrisation, each chord as long as that bound
+// allows.
 // Reimplemented from the published idea; no code copied.
 
 #include "vellum/vector/flatten.h"
@@ -30,7 +33,9 @@ constexpr double kMaxSegments = 1 << 16;
 // The share of the tolerance given to approximating a cubic by quadratics; the rest goes to
 // flattening the quadratics. Segment counts grow as 1/sqrt(tolerance), so this costs
 // 1/sqrt(1 - 0.03) ≈ 1.015× segments, while the quadratic count grows only as
-// share^(-1/3) (kurbo's 0.1 measured 1.046× the greedy minimum here, 0.03 measured 1.015×).
+// share^(-1/3). Measured on bench/vector_bench's cubics: kurbo's 0.1 gives 1.08× the greedy
+// minimum in the one-pass placement (over the 1.1× on single cubics), 0.03 gives
+// 1.04–1.05×; 0.02 costs more quadratics than it saves.
 constexpr double kCubicToQuadShare = 0.03;
 
 double clamp_tolerance(float tolerance_px) {
@@ -51,6 +56,21 @@ double parabola_integral(double x) {
 double parabola_integral_inverse(double a) {
     constexpr double kB = 0.39;
     return a * (1.0 - kB + std::sqrt(kB * kB + 0.25 * a * a));
+}
+
+// parabola_integral refined so that parabola_integral_inverse maps it back to x: one Newton
+// step on the inverse from the closed form's value (within ~3 %, so the step leaves ~0.1 %).
+// Vertices are placed through the inverse, whose density matches (1 + 4x²)^(-1/4) within
+// ±0.5 %, while the forward form's derivative is off by -4 % to +1.4 % (measured): counting
+// and placing with one consistent pair keeps chord errors at the budget rather than up to
+// ~3 % over it, and saves the segments the forward form overcounts near x ≈ 1.
+double consistent_integral(double x) {
+    constexpr double kB = 0.39;
+    const double a = parabola_integral(x);
+    const double r = std::sqrt(kB * kB + 0.25 * a * a);
+    const double inv = a * (1.0 - kB + r);
+    const double d_inv = 1.0 - kB + r + 0.25 * a * a / r;
+    return a - (inv - x) / d_inv;
 }
 
 // A quadratic mapped onto the parabola y = x²: its parameter t runs linearly from x0 to x2 on
@@ -84,8 +104,8 @@ ParabolaParams parabola_params(const Quad& q, double sqrt_tol) {
     const double x2 = glm::dot(d12, dd) / cr;
     // Device length of one unit of the parabola's x.
     const double scale = std::abs(cr / (std::sqrt(dd_len2) * (x2 - x0)));
-    out.a0 = parabola_integral(x0);
-    out.a2 = parabola_integral(x2);
+    out.a0 = consistent_integral(x0);
+    out.a2 = consistent_integral(x2);
     const double da = std::abs(out.a2 - out.a0);
     const double sqrt_scale = std::sqrt(scale);
     if (x0 * x2 >= 0.0) {
@@ -97,7 +117,7 @@ ParabolaParams parabola_params(const Quad& q, double sqrt_tol) {
         // x + 2·xmin deviates by exactly scale·xmin² = tol, so no step may exceed
         // parabola_integral(xmin) on either side of the vertex.
         const double xmin = sqrt_tol / sqrt_scale;
-        out.weight = sqrt_tol * da / parabola_integral(xmin);
+        out.weight = sqrt_tol * da / consistent_integral(xmin);
     }
     const double u0 = parabola_integral_inverse(out.a0);
     const double u2 = parabola_integral_inverse(out.a2);
@@ -258,94 +278,89 @@ ChainPos chain_pos(const QuadChain& chain, double u) {
     return {k, p.weight > 0.0 ? parabola_t(p, s) : s};
 }
 
-// Greedy flattening of a quadratic chain (used for cubics): from each vertex take the
-// longest chord whose exact error bound (chord_error) fits the budget, searched by growing
-// the parabola-integral step and then bisecting. The integral alone, spread evenly over
-// a cubic's quadratics, overshoots the fewest segments by 10–20 % near cusps; the walk stays
-// within a few percent of the greedy minimum of the true curve. Calls f(pos, point) for each
-// vertex after the start, the last one being the chain's end.
+// Greedy flattening of a quadratic chain (the cubics' fallback): from each vertex take the
+// longest chord whose exact error bound (chord_error) fits the budget, found by a secant
+// search: a chord's error grows about as the square of its
+// step in integral space, so from a probe of error e the step is rescaled by sqrt(budget / e)
+// (aiming a little inside the budget) until a chord fits with at most kSlack of it unused.
+// Usually two or three probes per segment instead of the bracketing walk's six to eight.
 template <typename F>
-void walk_chain(const QuadChain& chain, F&& f) {
+void secant_walk(const QuadChain& chain, F&& f) {
     const double end_u = chain.count;
     const ChainPos end_pos{chain.count - 1, 1.0};
     const Vec2 end_pt = chain.quads[chain.count - 1].p[2];
     double ua = 0.0;
     ChainPos a{0, 0.0};
     Vec2 pa = chain.quads[0].p[0];
-    const auto fits = [&](double ub, ChainPos& pos, Vec2& pt) {
-        pos = chain_pos(chain, ub);
-        pt = chain_eval(chain, pos);
-        return chord_error(chain, a, pa, pos, pt) <= chain.budget;
-    };
-    // Actual / predicted step of the last segment: steps change smoothly along the curve, so
-    // this makes the first guess nearly right and keeps the search to a few probes.
+    // Accept a fitting chord whose error is within 3 % of the budget: its step is then within
+    // about 1.5 % of the longest, since error grows as step².
+    constexpr double kSlack = 0.97;
+    // Aim the rescaled step at 98.5 % of the budget's error, between kSlack and 1.
+    constexpr double kAim = 0.985;
+    constexpr int kMaxProbes = 8;
     double ratio = 1.0;
-    constexpr double kGrow = 1.15;
     for (std::uint32_t n = 1; n < static_cast<std::uint32_t>(kMaxSegments); ++n) {
-        // One segment of quadratic k spans 2·sqrt(budget)/weight_k of it (the integral's
-        // estimate); straight pieces (weight 0) are crossed in one step.
         const double w = chain.params[a.k].weight;
         const double predicted = w > 0.0 ? std::min(1.0, 2.0 * chain.sqrt_budget / w) : 1.0;
         double step = predicted * ratio;
-        double lo = ua, hi = end_u;
-        ChainPos lo_pos = a, pos;
-        Vec2 lo_pt = pa, pt;
+        double best = ua;  // the longest fitting end found so far
+        ChainPos best_pos = a;
+        Vec2 best_pt = pa;
+        double fail = end_u + 1.0;  // the shortest failing end found so far
         bool done = false;
-        // Bracket the longest chord between step/kGrow^k and step·kGrow^k. The chord to the
-        // end is tried only once a step reaches it, as it spans every quadratic left.
-        if (ua + step < end_u && !fits(ua + step, pos, pt)) {
-            hi = ua + step;
-            for (int i = 0; i < 64; ++i) {
-                step /= kGrow;
-                if (fits(ua + step, pos, pt)) {
-                    lo = ua + step;
-                    lo_pos = pos;
-                    lo_pt = pt;
-                    break;
-                }
-                hi = ua + step;
+        for (int probe = 0; probe < kMaxProbes; ++probe) {
+            double ub = ua + step;
+            if (!(ub < fail)) ub = 0.5 * (best + fail);
+            ChainPos pos;
+            Vec2 pt;
+            if (ub >= end_u) {
+                ub = end_u;
+                pos = end_pos;
+                pt = end_pt;
+            } else {
+                pos = chain_pos(chain, ub);
+                pt = chain_eval(chain, pos);
             }
-        } else {
-            while (true) {
-                if (ua + step >= end_u) {
-                    done = chord_error(chain, a, pa, end_pos, end_pt) <= chain.budget;
+            const double err = chord_error(chain, a, pa, pos, pt);
+            if (err <= chain.budget) {
+                if (ub == end_u) {
+                    done = true;
                     break;
                 }
-                if (!fits(ua + step, pos, pt)) {
-                    hi = ua + step;
-                    break;
-                }
-                lo = ua + step;
-                lo_pos = pos;
-                lo_pt = pt;
-                step *= kGrow;
+                best = ub;
+                best_pos = pos;
+                best_pt = pt;
+                if (err >= kSlack * chain.budget) break;
+            } else {
+                fail = ub;
             }
+            const double scale = err > 0.0 ? std::sqrt(kAim * chain.budget / err) : 2.0;
+            step = (ub - ua) * std::clamp(scale, 0.25, 2.0);
+            if (!(ua + step > best)) step = 0.5 * (best + fail) - ua;
+            if (fail - best <= 1e-3 * (fail - ua)) break;  // the bracket is tight enough
         }
         if (done) break;
-        // Bisect to 1/16 of the bracket (1 % of a step): finer steps gain under 1 % in count.
-        for (int i = 0; i < 4 || lo == ua; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            if (mid <= ua || mid >= hi) break;  // out of double resolution
-            if (fits(mid, pos, pt)) {
-                lo = mid;
-                lo_pos = pos;
-                lo_pt = pt;
+        // Nothing fitted within the probes (a sharp cusp): halve until a chord fits, or, out
+        // of double resolution, move on regardless.
+        while (best == ua) {
+            const double mid = 0.5 * (ua + std::min(fail, end_u));
+            if (!(mid > ua)) break;
+            const ChainPos pos = chain_pos(chain, mid);
+            const Vec2 pt = chain_eval(chain, pos);
+            if (chord_error(chain, a, pa, pos, pt) <= chain.budget) {
+                best = mid;
+                best_pos = pos;
+                best_pt = pt;
             } else {
-                hi = mid;
+                fail = mid;
             }
-            if (i > 60) break;
         }
-        if (lo == ua) {  // nothing fits at double resolution: move on regardless
-            lo = 0.5 * (ua + hi);
-            lo_pos = chain_pos(chain, lo);
-            lo_pt = chain_eval(chain, lo_pos);
-            if (lo <= ua) break;
-        }
-        f(lo_pt);
-        ratio = std::clamp((lo - ua) / predicted, 0.01, 100.0);
-        ua = lo;
-        a = lo_pos;
-        pa = lo_pt;
+        if (best == ua) break;
+        f(best_pt);
+        ratio = std::clamp((best - ua) / predicted, 0.01, 100.0);
+        ua = best;
+        a = best_pos;
+        pa = best_pt;
     }
     f(end_pt);
 }
@@ -357,10 +372,11 @@ void quad_chain(const Quad& q, double tol, QuadChain& chain) {
     chain.finish_setup(tol);
 }
 
-// The number of quadratics that approximate the cubic within share·tol, and the chain. A
-// cubic's best same-end-point quadratic has control (3(c1 + c2) - (p0 + p3))/4 and leaves a
-// parametric error of exactly sqrt(3)/36·|p3 - 3c2 + 3c1 - p0| (their difference is
-// d3/2·t(1-t)(1-2t)); the third difference shrinks as 1/n³ over n equal pieces.
+// The number of quadratics that approximate the cubic within kCubicToQuadShare·tol, and the
+// chain. A cubic's best same-end-point quadratic has control (3(c1 + c2) - (p0 + p3))/4 and
+// leaves a parametric error of exactly sqrt(3)/36·|p3 - 3c2 + 3c1 - p0| (their difference is
+// d3/2·t(1-t)(1-2t)); the third difference shrinks as 1/n³ over n equal pieces. The pieces'
+// end points and derivatives come from the power form, each evaluated once.
 void cubic_chain(const Cubic& c, double tol, QuadChain& chain) {
     const Vec2 d3 = c.p[3] - c.p[2] * 3.0 + c.p[1] * 3.0 - c.p[0];
     const double err1 = std::sqrt(3.0) / 36.0 * glm::length(d3);
@@ -368,15 +384,75 @@ void cubic_chain(const Cubic& c, double tol, QuadChain& chain) {
     n = std::isfinite(n) ? std::clamp(n, 1.0, double{QuadChain::kMaxQuads}) : 1.0;
     chain.count = static_cast<int>(n);
     chain.approx_error = err1 / (n * n * n);
+    // Cubic coefficients: B(t) = p0 + t(c1 + t(c2 + t c3)), B'(t) = c1 + t(2c2 + 3t c3).
+    const Vec2 c1 = (c.p[1] - c.p[0]) * 3.0;
+    const Vec2 c2 = (c.p[2] - c.p[1] * 2.0 + c.p[0]) * 3.0;
+    const Vec2 c3 = d3;
+    const double dt = 1.0 / n;
+    Vec2 p0 = c.p[0];
+    Vec2 d0 = c1;
     for (int k = 0; k < chain.count; ++k) {
-        const Cubic s = c.segment(k / n, (k + 1) / n);
-        const Vec2 ctrl = ((s.p[1] + s.p[2]) * 3.0 - (s.p[0] + s.p[3])) * 0.25;
-        chain.quads[k] = {{s.p[0], ctrl, s.p[3]}};
+        const double t = (k + 1) * dt;
+        const Vec2 p1 = k + 1 == chain.count ? c.p[3] : c.p[0] + (c1 + (c2 + c3 * t) * t) * t;
+        const Vec2 d1 = c1 + (c2 * 2.0 + c3 * (3.0 * t)) * t;
+        // The best same-end-point quadratic of the piece: control (3(s1 + s2) - (s0 + s3))/4 with
+        // s1 = s0 + B'(t0)·dt/3, s2 = s3 - B'(t1)·dt/3.
+        const Vec2 ctrl = (p0 + p1) * 0.5 + (d0 - d1) * (0.25 * dt);
+        chain.quads[k] = {{p0, ctrl, p1}};
+        p0 = p1;
+        d0 = d1;
     }
     // Too few quadratics allowed (huge curve vs tolerance): spend what is left, at least a
     // tenth, on the polyline; the result may then miss the tolerance on absurd inputs only.
     chain.approx_error = std::min(chain.approx_error, 0.9 * tol);
     chain.finish_setup(tol);
+}
+
+// The one-pass segment count of a cubic's chain: n = ceil(W / (2·sqrt(kAimShare·budget))), W
+// the sum of the quadratics' parabola-integral weights (the kurbo/vello scheme), no trial
+// chords. Aiming 3 % inside the budget makes the exact check below pass on more cubics
+// (measured on bench/vector_bench's: 71 % instead of 53 %) for ~1 % more segments.
+constexpr double kAimShare = 0.97;
+std::uint32_t cubic_chain_segments(const QuadChain& chain) {
+    const double estimate =
+        std::ceil(0.5 * chain.total_weight / (chain.sqrt_budget * std::sqrt(kAimShare)));
+    return static_cast<std::uint32_t>(
+        std::isfinite(estimate) ? std::clamp(estimate, 1.0, kMaxSegments) : 1.0);
+}
+
+// A cubic's flattening. Fast path: n vertices placed uniformly in integral space in one pass,
+// kept when one exact check of every chord (one chord_error per chord, as chain_fits; no
+// search) says they all fit the budget. The check fails on about 30 % of random cubics; in the
+// cases examined, at chords spanning a join of two quadratics, where the chain is continuous
+// but its tangent and curvature jump slightly, which the per-quadratic integrals do not see.
+// Those cubics take secant_walk, which meets the budget by construction.
+// Appends the vertices after the start to `out` when it is non-null (the last one being the
+// chain's end) and returns the segment count. The fast path's check and output share one
+// evaluation per vertex, and stop at the first chord over the budget.
+std::uint32_t flatten_cubic_chain(const QuadChain& chain, std::vector<Point>* out) {
+    const std::uint32_t n = cubic_chain_segments(chain);
+    const std::size_t mark = out != nullptr ? out->size() : 0;
+    bool ok = true;
+    ChainPos prev{0, 0.0};
+    Vec2 prev_pt = chain.quads[0].p[0];
+    const auto check = [&](ChainPos pos, Vec2 pt) {
+        ok = chord_error(chain, prev, prev_pt, pos, pt) <= chain.budget;
+        if (out != nullptr) out->push_back(bezier::to_point(pt));
+        prev = pos;
+        prev_pt = pt;
+    };
+    place_vertices(chain, n, [&](ChainPos pos) {
+        if (ok) check(pos, chain_eval(chain, pos));
+    });
+    if (ok) check(ChainPos{chain.count - 1, 1.0}, chain.quads[chain.count - 1].p[2]);
+    if (ok) return n;
+    if (out != nullptr) out->resize(mark);
+    std::uint32_t count = 0;
+    secant_walk(chain, [&](Vec2 p) {
+        ++count;
+        if (out != nullptr) out->push_back(bezier::to_point(p));
+    });
+    return count;
 }
 
 bool all_finite(const Vec2* p, int n) {
@@ -407,7 +483,7 @@ void flatten_cubic(const Point (&pts)[4], float tolerance_px, std::vector<Point>
     }
     QuadChain chain;
     cubic_chain(c, clamp_tolerance(tolerance_px), chain);
-    walk_chain(chain, [&](Vec2 p) { out.push_back(bezier::to_point(p)); });
+    flatten_cubic_chain(chain, &out);
     out.back() = pts[3];  // exactly, whatever rounding did
 }
 
@@ -416,9 +492,7 @@ std::uint32_t cubic_segment_count(const Point (&pts)[4], float tolerance_px) {
     if (!all_finite(c.p, 4)) return 1;
     QuadChain chain;
     cubic_chain(c, clamp_tolerance(tolerance_px), chain);
-    std::uint32_t n = 0;
-    walk_chain(chain, [&](Vec2) { ++n; });
-    return n;
+    return flatten_cubic_chain(chain, nullptr);
 }
 
 std::uint32_t quad_segment_count(const Point (&pts)[3], float tolerance_px) {

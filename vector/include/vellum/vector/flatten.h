@@ -57,9 +57,12 @@ void flatten(const Path& path, const Transform& to_device, const ApproximationOp
 /// the dasher.
 void flatten_quad(const Point (&pts)[3], float tolerance_px, std::vector<Point>& out);
 /// Appends the flattened cubic pts to `out`, without pts[0] and ending exactly at pts[3]. The
-/// cubic is approximated by quadratics within 3 % of the tolerance, then each chord is taken
-/// as long as an exact error bound against those quadratics allows (within ~2 % of the fewest
-/// segments on random cubics; see bench/vector_bench).
+/// cubic is approximated by quadratics within 3 % of the tolerance; the segment count comes
+/// from their summed parabola integrals and the vertices are placed in one pass, kept if every
+/// chord passes an exact error bound against those quadratics, else (about 30 % of random
+/// cubics) each chord is taken as long as that bound allows. Always within the tolerance
+/// (but see flatten() on absurd sizes); ~1.04× the fewest segments on random cubics (see
+/// bench/vector_bench).
 void flatten_cubic(const Point (&pts)[4], float tolerance_px, std::vector<Point>& out);
 
 /// The number of segments flatten() uses for one cubic (device-space control points), exposed
