@@ -87,7 +87,9 @@ class EglContext final : public Context {
         if (display_ == EGL_NO_DISPLAY) return;
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        // No eglTerminate: the display is shared by every EGL renderer in the process
+        // (eglGetPlatformDisplay returns the same handle), so terminating it would pull it from
+        // under the others; the driver frees it at exit.
     }
 
     Status init() {

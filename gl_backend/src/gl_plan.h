@@ -123,10 +123,10 @@ inline constexpr int kMaxStencilWinding = 127;
 /// the row is the winding integral (the font-rs accumulation, R. Levien 2016; idea only). Used
 /// for every mask on software GL (PlanConfig::cpu_mask), and elsewhere where a GPU fan would
 /// touch far more pixels than the path's rectangle (a 10,000-point star whose fan triangles
-/// each span the disc). `winding` receives height rows of width values, `stride` floats apart; `scratch` is reused
-/// working memory. When `spans` is given it receives, per row, the half-open column range
-/// [first, last) holding every non-zero winding ({0, 0} for an empty row), so the cover can skip
-/// the empty parts of the rectangle.
+/// each span the disc). `winding` receives height rows of width values, `stride` floats apart;
+/// `scratch` is reused working memory. When `spans` is given it receives, per row, the half-open
+/// column range [first, last) holding every non-zero winding ({0, 0} for an empty row), so the
+/// cover can skip the empty parts of the rectangle.
 void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
                          std::vector<double>& scratch, float* winding, std::size_t stride,
                          std::vector<std::pair<int, int>>* spans = nullptr);

@@ -18,6 +18,11 @@
 #include "vellum/scene/canvas.h"
 #include "vellum/vector/path_builder.h"
 
+// Mesa's OSMesa keeps ~640 bytes of per-context framebuffer state past OSMesaDestroyContext
+// (seen with Mesa 22.3 under LeakSanitizer); it is not ours, so the ASan build suppresses it.
+// LeakSanitizer calls this hook when it exists; other builds ignore it.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+
 namespace vellum {
 namespace {
 
