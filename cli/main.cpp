@@ -20,9 +20,14 @@ namespace {
 
 using namespace vellum;
 
-// The largest output side the Cairo reference accepts (its image surfaces stop at 32767; 16384
-// keeps a full RGBA8 frame at 1 GiB). TODO(#3): the GL backend tiles larger outputs.
-constexpr int kMaxOutputSidePx = 16384;
+// The largest output side the Cairo reference renders: its image surfaces stop at 32767, and
+// 16384 keeps a whole RGBA8 frame at 1 GiB.
+constexpr int kMaxCairoSidePx = 16384;
+// The GL backend renders tile by tile and streams rows into the PNG, so memory stays bounded
+// at any size; these caps bound the time instead: 2^31 pixels is a 46341 px square poster,
+// and PNG itself allows 2^31 − 1 per side.
+constexpr double kMaxGlSidePx = 1 << 20;
+constexpr double kMaxGlPixels = 2147483648.0;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 1;
@@ -216,11 +221,15 @@ int run_render(const std::vector<std::string>& argv) {
         out_w = std::max(1.0, std::round(w * *args.zoom));
         out_h = std::max(1.0, std::round(h * *args.zoom));
     }
-    if (out_w > kMaxOutputSidePx || out_h > kMaxOutputSidePx) {
+    const bool cairo = args.backend == "cairo";
+    const double max_side = cairo ? kMaxCairoSidePx : kMaxGlSidePx;
+    if (out_w > max_side || out_h > max_side || out_w * out_h > kMaxGlPixels) {
         return input_error(svg_options.filename + ": output size " +
                            std::to_string(static_cast<long long>(out_w)) + "x" +
                            std::to_string(static_cast<long long>(out_h)) + " exceeds the " +
-                           std::to_string(kMaxOutputSidePx) + " px limit per side");
+                           (cairo ? std::to_string(kMaxCairoSidePx) + " px per side limit of "
+                                                                      "the cairo backend"
+                                  : std::string("limit of 2^31 pixels")));
     }
     RenderOptions options;
     options.width_px = static_cast<int>(out_w);
@@ -229,17 +238,18 @@ int run_render(const std::vector<std::string>& argv) {
     options.background = args.background;
     options.antialias = args.antialias;
 
-    std::unique_ptr<Renderer> renderer;
-    if (args.backend == "cairo") {
-        renderer = std::make_unique<CairoRenderer>();
-    } else {
-        Result<std::unique_ptr<GlRenderer>> gl = GlRenderer::create(args.gl_context);
-        if (!gl) return input_error("GL backend: " + gl.error().message);
-        renderer = std::move(gl.value());
+    if (cairo) {
+        Result<Pixmap> pixmap = CairoRenderer().render(scene, options);
+        if (!pixmap) return input_error(pixmap.error().message);
+        if (const Status st = write_png(*pixmap, args.output); !st) {
+            return input_error(st.error().message);
+        }
+        return kExitOk;
     }
-    Result<Pixmap> pixmap = renderer->render(scene, options);
-    if (!pixmap) return input_error(pixmap.error().message);
-    if (const Status st = write_png(*pixmap, args.output); !st) {
+    Result<std::unique_ptr<GlRenderer>> gl = GlRenderer::create(args.gl_context);
+    if (!gl) return input_error("GL backend: " + gl.error().message);
+    // Tiled and streamed: outputs past the largest framebuffer render band by band.
+    if (const Status st = gl.value()->render_to_png(scene, options, args.output); !st) {
         return input_error(st.error().message);
     }
     return kExitOk;

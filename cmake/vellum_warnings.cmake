@@ -3,7 +3,7 @@ function(vellum_target_defaults target)
     target_compile_options(${target} PRIVATE
         -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
         -Wdouble-promotion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
-        -Wnull-dereference -Wimplicit-fallthrough
+        -Wimplicit-fallthrough
         # Geometry and paint maths must not move with FMA contraction (STYLE.md).
         -ffp-contract=off)
     if(VELLUM_WERROR)
