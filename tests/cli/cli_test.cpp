@@ -111,6 +111,33 @@ TEST_F(Cli, RendersWithCairo) {
     EXPECT_EQ(img->at(150, 50), (Rgba8{0, 0, 0, 0}));
 }
 
+TEST_F(Cli, GlRendersPastTheLargestFramebufferInTiles) {
+    // 20000 px is wider than llvmpipe's 16384 px framebuffer limit, so the GL backend must
+    // render tiles and stream them into the PNG; the seam at x = 10000 must be exact.
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote(fixture("banner.svg")) + " -o " +
+                            quote(png.string()) + " --width 20000");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    Result<Pixmap> img = read_png(png.string());
+    ASSERT_TRUE(img.ok()) << img.error().message;
+    ASSERT_EQ(img->width(), 20000);
+    ASSERT_EQ(img->height(), 100);
+    // Pixel-aligned edges: exact colours on both sides of the seam and at the far end.
+    EXPECT_EQ(img->at(0, 50), (Rgba8{0, 0, 255, 255}));
+    EXPECT_EQ(img->at(9999, 99), (Rgba8{0, 0, 255, 255}));
+    EXPECT_EQ(img->at(10000, 0), (Rgba8{255, 0, 0, 255}));
+    EXPECT_EQ(img->at(19999, 50), (Rgba8{255, 0, 0, 255}));
+}
+
+TEST_F(Cli, CairoRefusesOutputsPastItsLimit) {
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote(fixture("banner.svg")) + " -o " +
+                            quote(png.string()) + " --width 20000 --backend cairo");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+}
+
 TEST_F(Cli, WidthKeepsAspectAndBackgroundPaints) {
     const fs::path png = dir_ / "out.png";
     const RunResult r = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
