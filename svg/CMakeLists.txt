@@ -2,6 +2,7 @@
 vellum_module(svg
     SOURCES
         src/color_parser.cpp
+        src/css.cpp
         src/number_parser.cpp
         src/path_data.cpp
         src/style.cpp

@@ -1,5 +1,7 @@
 // SVG document → Scene: XML through libxml2, the element subset of issue #2, presentation
-// attributes and `style` declarations with CSS inheritance, viewBox and preserveAspectRatio.
+// attributes, `style` declarations and <style> sheets (css.h) with CSS inheritance, viewBox and
+// preserveAspectRatio; use, nested svg, symbol, switch and the conditional attributes (#6); and
+// the limits that keep hostile documents bounded (the k* constants below).
 
 #include "vellum/svg/svg.h"
 
@@ -18,7 +20,9 @@
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
+#include "css.h"
 #include "number_parser.h"
 #include "style.h"
 #include "vellum/svg/path_data.h"
@@ -39,6 +43,28 @@ using detail::trim;
 // XML_PARSE_HUGE stays off).
 constexpr std::size_t kMaxDocumentBytes = std::size_t{64} << 20;
 constexpr std::string_view kSvgNamespace = "http://www.w3.org/2000/svg";
+constexpr std::string_view kXlinkNamespace = "http://www.w3.org/1999/xlink";
+// Elements deeper than this (counting `use` expansions) make the document an error: it bounds
+// the builder's recursion, so no input overflows the stack. libxml2 refuses XML nested deeper
+// than 256 on its own; chains of `use` are what can go further. 512 levels take about 3.5 MB
+// of stack in a Debug ASan build (about 7 KB a level), well inside the usual 8 MB.
+constexpr int kMaxNestingDepth = 512;
+// A document with more SVG elements than this is refused (bounds memory and time).
+constexpr std::size_t kMaxElements = 1'000'000;
+// The scene may hold at most this many elements after `use` expansion: exponential
+// "billion laughs" documents through `use` are refused before anything is built.
+constexpr std::size_t kMaxExpandedElements = 1'000'000;
+// Style rules beyond this many (over all <style> elements) are dropped with a diagnostic:
+// matching costs up to elements × rules.
+constexpr std::size_t kMaxCssRules = 10'000;
+// Path data longer than this is not parsed (the path is skipped with a diagnostic). libxml2
+// refuses attribute values over 10,000,000 bytes on its own (while XML_PARSE_HUGE is off).
+constexpr std::size_t kMaxPathDataBytes = std::size_t{8} << 20;
+// Lengths and coordinates beyond this magnitude are treated as invalid: they would overflow
+// the scene's float coordinates.
+constexpr double kMaxCoordinate = 1e30;
+// The languages `systemLanguage` is matched against (a fixed English user agent).
+constexpr std::string_view kUserLanguages[] = {"en", "en-US"};
 // resvg's fallback size for a document with neither size nor viewBox and nothing drawn.
 constexpr double kDefaultSize = 100.0;
 
@@ -82,7 +108,14 @@ xmlParserInputPtr refuse_external_entity(const char* /*url*/, const char* /*id*/
 }
 
 bool is_svg_element(const xmlNode* n) {
-    return n->type == XML_ELEMENT_NODE && n->ns != nullptr && n->ns->href != nullptr &&
+    if (n->type != XML_ELEMENT_NODE) return false;
+    // libxml2 parses the replacement text of an internal entity without the namespaces in
+    // scope, so elements from "&Rect;" have none: they take their parent's (resvg's
+    // elements-via-ENTITY-reference tests). Otherwise an element has no namespace only under
+    // an explicit xmlns="" inside SVG content, which is treated the same way (rare).
+    while (n != nullptr && n->type == XML_ELEMENT_NODE && n->ns == nullptr) n = n->parent;
+    if (n == nullptr || n->type != XML_ELEMENT_NODE) return false;
+    return n->ns->href != nullptr &&
            std::string_view(reinterpret_cast<const char*>(n->ns->href)) == kSvgNamespace;
 }
 
@@ -97,6 +130,118 @@ std::optional<std::string> attribute(const xmlNode* n, std::string_view name) {
         return std::string(v ? reinterpret_cast<const char*>(v.get()) : "");
     }
     return std::nullopt;
+}
+
+// The `use`/`href` target: SVG 2's plain href wins over xlink:href.
+std::optional<std::string> href_attribute(const xmlNode* n) {
+    if (std::optional<std::string> v = attribute(n, "href")) return v;
+    for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
+        if (a->ns == nullptr || a->ns->href == nullptr) continue;
+        if (std::string_view(reinterpret_cast<const char*>(a->ns->href)) != kXlinkNamespace ||
+            std::string_view(reinterpret_cast<const char*>(a->name)) != "href") {
+            continue;
+        }
+        std::unique_ptr<xmlChar, XmlCharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
+        return std::string(v ? reinterpret_cast<const char*>(v.get()) : "");
+    }
+    return std::nullopt;
+}
+
+// An element as the CSS selector matcher sees it (css.h's Element concept).
+class XmlElement {
+  public:
+    explicit XmlElement(const xmlNode* n) : n_(n) {}
+    std::string_view name() const { return element_name(n_); }
+    std::optional<std::string> attribute(std::string_view name) const {
+        return vellum::attribute(n_, name);
+    }
+    std::optional<XmlElement> parent() const {
+        if (n_->parent == nullptr || n_->parent->type != XML_ELEMENT_NODE) return std::nullopt;
+        return XmlElement(n_->parent);
+    }
+    bool is_first_child() const {
+        for (const xmlNode* p = n_->prev; p != nullptr; p = p->prev) {
+            if (p->type == XML_ELEMENT_NODE) return false;
+        }
+        return true;
+    }
+
+  private:
+    const xmlNode* n_;
+};
+
+// Whether a language tag from `systemLanguage` matches the user's languages: equal, or the
+// user's language is a prefix followed by "-" (SVG 1.1 §5.8.5), case-insensitively.
+bool language_matches(std::string_view tag) {
+    auto lower = [](std::string_view s) {
+        std::string out(s);
+        for (char& c : out) {
+            if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+        }
+        return out;
+    };
+    const std::string t = lower(tag);
+    for (const std::string_view user : kUserLanguages) {
+        const std::string u = lower(user);
+        if (t == u ||
+            (t.size() > u.size() && t.compare(0, u.size(), u) == 0 && t[u.size()] == '-')) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// The conditional processing attributes (SVG 2 §5.8.1): requiredExtensions names extensions
+// (none are supported, so any value fails), systemLanguage must name a user language, and
+// requiredFeatures is ignored (always true in SVG 2, as browsers do).
+bool conditions_pass(const xmlNode* n) {
+    if (attribute(n, "requiredExtensions")) return false;
+    if (const std::optional<std::string> langs = attribute(n, "systemLanguage")) {
+        std::string_view rest(*langs);
+        while (true) {
+            const std::size_t comma = rest.find(',');
+            if (language_matches(detail::trim(rest.substr(0, comma)))) return true;
+            if (comma == std::string_view::npos) return false;
+            rest = rest.substr(comma + 1);
+        }
+    }
+    return true;
+}
+
+// Whether the SVG element name is one this reader knows (renders, or skips on purpose).
+bool is_known_element(std::string_view name) {
+    static constexpr std::string_view kKnown[] = {
+        "a",
+        "circle",
+        "clipPath",
+        "defs",
+        "desc",
+        "ellipse",
+        "filter",
+        "g",
+        "image",
+        "line",
+        "linearGradient",
+        "marker",
+        "mask",
+        "metadata",
+        "path",
+        "pattern",
+        "polygon",
+        "polyline",
+        "radialGradient",
+        "rect",
+        "script",
+        "style",
+        "svg",
+        "switch",
+        "symbol",
+        "text",
+        "title",
+        "use",
+        "foreignObject",
+    };
+    return std::find(std::begin(kKnown), std::end(kKnown), name) != std::end(kKnown);
 }
 
 // ----------------------------------------------------------------------------- styles
@@ -131,9 +276,13 @@ struct ComputedStyle {
     Length dash_offset;
     Color color = Color::black();
     bool visible = true;
+    // The computed font size in user units, for em and ex. Default: 16 (CSS "medium").
+    double font_size = 16.0;
     // Not inherited.
     float opacity = 1.0f;
     bool display_none = false;
+    // Only read on viewports (nested svg, symbol); their default is hidden.
+    bool overflow_visible = false;
 };
 
 std::optional<float> parse_opacity(std::string_view text) {
@@ -158,10 +307,17 @@ class Builder {
         for (std::size_t i = 0; i < text.size(); ++i) {
             if (text[i] == '\n') line_starts_.push_back(i + 1);
         }
-        index_ids(xmlDocGetRootElement(doc));
+        index_ids(xmlDocGetRootElement(doc), 0);
+        if (!fatal_ && element_count_ > kMaxElements) {
+            fatal_ = format_pos({1, 1}) + ": the document has more than " +
+                     std::to_string(kMaxElements) + " elements (limit)";
+        }
+        if (!fatal_) analyze(xmlDocGetRootElement(doc), 0);
+        index_rules();
     }
 
     Result<SvgDocument> build() {
+        if (fatal_) return make_error(ErrorCode::kLimit, *fatal_);
         xmlNode* root = xmlDocGetRootElement(doc_);
         if (root == nullptr || !is_svg_element(root) || element_name(root) != "svg") {
             const SourcePos pos = root ? element_pos(root) : SourcePos{1, 1};
@@ -191,7 +347,9 @@ class Builder {
             }
             const double px = detail::resolve_length(*len, axis, abs_context);
             if (!(px > 0.0)) {
-                warn(root, name, "non-positive " + std::string(name) + " ignored");
+                non_positive_size_ = true;
+                warn(root, name,
+                     "non-positive " + std::string(name) + ": the document is not rendered");
                 return std::nullopt;
             }
             return px;
@@ -213,6 +371,7 @@ class Builder {
         // content bounds decide it afterwards.
         context_.viewport_width = view_box ? view_box->width : width.value_or(kDefaultSize);
         context_.viewport_height = view_box ? view_box->height : height.value_or(kDefaultSize);
+        context_.font_size = style.font_size;
 
         Group& root_group = out.scene.root;
         if (view_box) {
@@ -222,7 +381,8 @@ class Builder {
             root_group.transform = parse_transform_attr(root, *t) * root_group.transform;
         }
         root_group.opacity = style.opacity;
-        build_children(root, style, root_group.children);
+        if (conditions_pass(root)) build_children(root, style, root_group.children);
+        if (fatal_) return make_error(ErrorCode::kLimit, *fatal_);
 
         if (!width || !height) {
             // No size and no viewBox: the content's bounds (strokes included) from the
@@ -232,6 +392,11 @@ class Builder {
             if (!height) height = bounds.is_empty() ? kDefaultSize : double{bounds.bottom};
             if (!(*width > 0.0)) width = kDefaultSize;
             if (!(*height > 0.0)) height = kDefaultSize;
+        }
+        if (non_positive_size_) {
+            // SVG 2 §8.2: a zero or negative viewport size disables rendering; the size
+            // fallback above still gives the (empty) output its dimensions, as resvg does.
+            root_group.children.clear();
         }
         out.scene.width = static_cast<float>(*width);
         out.scene.height = static_cast<float>(*height);
@@ -298,14 +463,163 @@ class Builder {
 
     // ------------------------------------------------------------------ ids
 
-    void index_ids(xmlNode* n) {
-        for (; n != nullptr; n = n->next) {
+    // Indexes ids, counts elements and reads <style> sheets. Recursion is bounded by
+    // libxml2's own depth limit (256) and checked here too.
+    void index_ids(xmlNode* n, int depth) {
+        if (depth > kMaxNestingDepth) {
+            set_fatal(n, "elements nested deeper than " + std::to_string(kMaxNestingDepth) +
+                             " levels (limit)");
+            return;
+        }
+        for (; n != nullptr && !fatal_; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
+            ++element_count_;
             if (const std::optional<std::string> id = attribute(n, "id")) {
                 ids_.emplace(*id, n);  // The first element with an id wins.
             }
-            index_ids(n->children);
+            if (is_svg_element(n) && element_name(n) == "style") read_style_sheet(n);
+            index_ids(n->children, depth + 1);
         }
+    }
+
+    // A <style> element of type text/css (the default) adds its rules to the sheet.
+    void read_style_sheet(const xmlNode* n) {
+        const std::optional<std::string> type = attribute(n, "type");
+        if (type && !type->empty() && trim(*type) != "text/css") {
+            warn(n, "type", "style sheet of type '" + *type + "' ignored");
+            return;
+        }
+        std::unique_ptr<xmlChar, XmlCharFree> text(xmlNodeGetContent(n));
+        if (!text) return;
+        std::vector<detail::CssRule> rules =
+            detail::parse_style_sheet(reinterpret_cast<const char*>(text.get()), css_rules_.size());
+        for (detail::CssRule& r : rules) {
+            if (css_rules_.size() == kMaxCssRules) {
+                warn(n, "",
+                     "more than " + std::to_string(kMaxCssRules) +
+                         " style rules (limit); the rest are ignored");
+                break;
+            }
+            css_rules_.push_back(std::move(r));
+        }
+    }
+
+    // Buckets the rules by their rightmost compound's id, else a class, else the type, so
+    // an element tests only the rules that can match it.
+    void index_rules() {
+        for (std::size_t i = 0; i < css_rules_.size(); ++i) {
+            const detail::CompoundSelector& last = css_rules_[i].selector.compounds.back();
+            std::string key;
+            for (const detail::AttributeTest& t : last.tests) {
+                if (t.name == "id" && t.match == detail::AttributeMatch::kEquals) {
+                    key = "#" + t.value;
+                    break;
+                }
+            }
+            for (const detail::AttributeTest& t : last.tests) {
+                if (!key.empty()) break;
+                if (t.name == "class" && t.match == detail::AttributeMatch::kIncludes) {
+                    key = "." + t.value;
+                }
+            }
+            if (key.empty() && !last.type.empty()) key = "t:" + last.type;
+            if (key.empty()) {
+                universal_rules_.push_back(i);
+            } else {
+                rule_index_[key].push_back(i);
+            }
+        }
+    }
+
+    // The indices of the rules that may match n, in sheet order.
+    std::vector<std::size_t> candidate_rules(const xmlNode* n) const {
+        std::vector<std::size_t> out = universal_rules_;
+        auto add = [&](const std::string& key) {
+            const auto it = rule_index_.find(key);
+            if (it != rule_index_.end())
+                out.insert(out.end(), it->second.begin(), it->second.end());
+        };
+        add("t:" + std::string(element_name(n)));
+        if (const std::optional<std::string> id = attribute(n, "id")) add("#" + *id);
+        if (const std::optional<std::string> cls = attribute(n, "class")) {
+            std::string_view rest(*cls);
+            while (!rest.empty()) {
+                std::size_t b = 0;
+                while (b < rest.size() && detail::is_svg_space(rest[b])) ++b;
+                std::size_t e = b;
+                while (e < rest.size() && !detail::is_svg_space(rest[e])) ++e;
+                if (e > b) add("." + std::string(rest.substr(b, e - b)));
+                rest = rest.substr(e);
+            }
+        }
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        return out;
+    }
+
+    void set_fatal(const xmlNode* n, const std::string& message) {
+        if (!fatal_) fatal_ = format_pos(element_pos(n)) + ": " + message;
+    }
+
+    // ------------------------------------------------------------------ use analysis
+
+    struct UseInfo {
+        std::size_t expanded = 0;  // Elements after expansion, saturating past the limit.
+        int height = 0;            // The deepest nesting below, `use` expansions included.
+        bool cyclic = false;       // A `use` reference cycle is reachable from here.
+        bool done = false;         // False while the node is on the DFS stack.
+    };
+
+    // The `use` target of n when it is an SVG `use` with a local reference.
+    const xmlNode* use_target(const xmlNode* n) const {
+        if (!is_svg_element(n) || element_name(n) != "use") return nullptr;
+        const std::optional<std::string> href = href_attribute(n);
+        if (!href) return nullptr;
+        const std::string_view ref = trim(*href);
+        if (ref.size() < 2 || ref.front() != '#') return nullptr;
+        const auto it = ids_.find(std::string(ref.substr(1)));
+        return it == ids_.end() ? nullptr : it->second;
+    }
+
+    // Counts every element after `use` expansion and finds reference cycles, before anything
+    // is built, so exponential documents fail fast (memoised: linear in the document). The
+    // recursion follows the same edges the builder does, so the depth check bounds both.
+    const UseInfo& analyze(const xmlNode* n, int depth) {
+        static const UseInfo kCycle{0, 0, true, true};
+        const auto found = use_info_.find(n);
+        if (found != use_info_.end()) return found->second.done ? found->second : kCycle;
+        if (depth > kMaxNestingDepth) {
+            set_fatal(n, "elements nested deeper than " + std::to_string(kMaxNestingDepth) +
+                             " levels, counting use references (limit)");
+            return kCycle;
+        }
+        use_info_.emplace(n, UseInfo{});
+        UseInfo info;
+        info.expanded = 1;
+        auto add = [&](const UseInfo& child) {
+            info.expanded = std::min(info.expanded + child.expanded, kMaxExpandedElements + 1);
+            info.cyclic = info.cyclic || child.cyclic;
+            info.height = std::max(info.height, child.height + 1);
+        };
+        if (const xmlNode* target = use_target(n)) {
+            add(analyze(target, depth + 1));
+        }
+        for (const xmlNode* c = n->children; c != nullptr && !fatal_; c = c->next) {
+            if (is_svg_element(c)) add(analyze(c, depth + 1));
+        }
+        info.done = true;
+        if (info.height > kMaxNestingDepth && !fatal_) {
+            set_fatal(n, "elements nested deeper than " + std::to_string(kMaxNestingDepth) +
+                             " levels, counting use references (limit)");
+        }
+        if (depth == 0 && info.expanded > kMaxExpandedElements && !fatal_) {
+            set_fatal(n, "the document expands to more than " +
+                             std::to_string(kMaxExpandedElements) +
+                             " elements through use references (limit)");
+        }
+        UseInfo& slot = use_info_[n];
+        slot = info;
+        return slot;
     }
 
     // ------------------------------------------------------------------ style
@@ -477,6 +791,16 @@ class Builder {
             } else {
                 invalid();
             }
+        } else if (name == "font-size") {
+            if (inherit) {
+                style.font_size = parent.font_size;
+            } else if (auto f = parse_font_size(value, parent.font_size)) {
+                style.font_size = *f;
+            } else {
+                invalid();
+            }
+        } else if (name == "overflow") {
+            style.overflow_visible = value == "visible" || value == "auto";
         } else if (name == "display") {
             style.display_none = value == "none";
         } else if (name == "visibility") {
@@ -494,6 +818,36 @@ class Builder {
                    name == "marker") {
             if (value != "none") warn(n, name, name + " is not supported yet");
         }
+    }
+
+    // A font-size value in user units: keywords (CSS Fonts 3 §3.5 at medium = 16 px, larger and
+    // smaller as a 1.2 ratio), lengths, and em, ex and % of the parent's size.
+    std::optional<double> parse_font_size(std::string_view value, double parent_size) const {
+        struct Keyword {
+            std::string_view name;
+            double px;
+        };
+        static constexpr Keyword kKeywords[] = {
+            {"xx-small", 9.0}, {"x-small", 10.0}, {"small", 13.0},    {"medium", 16.0},
+            {"large", 18.0},   {"x-large", 24.0}, {"xx-large", 32.0}, {"xxx-large", 48.0},
+        };
+        for (const Keyword& k : kKeywords) {
+            if (value == k.name) return k.px;
+        }
+        if (value == "larger") return parent_size * 1.2;
+        if (value == "smaller") return parent_size / 1.2;
+        const std::optional<Length> len = detail::parse_length(value);
+        if (!len || len->value < 0.0) return std::nullopt;
+        double px = 0.0;
+        if (len->unit == LengthUnit::kPercent) {
+            px = parent_size * len->value / 100.0;
+        } else {
+            LengthContext c = context_;
+            c.font_size = parent_size;
+            px = detail::resolve_length(*len, LengthAxis::kOther, c);
+        }
+        if (!std::isfinite(px) || px > kMaxCoordinate) return std::nullopt;
+        return px;
     }
 
     static std::optional<std::vector<Length>> parse_dash_array(std::string_view text) {
@@ -517,10 +871,37 @@ class Builder {
     // The element's computed style from its parent's: inherited properties carry over, then
     // presentation attributes apply, then `style` declarations (which win over presentation
     // attributes, SVG 2 §6.6), !important ones last.
+    // Then the cascade (CSS Cascade 4 §6.1, SVG 2 §6.4): presentation attributes, the sheet's
+    // normal declarations by specificity and order, the style attribute's normal ones, the
+    // sheet's !important ones, the style attribute's !important ones.
     void compute_style(const xmlNode* n, const ComputedStyle& parent, ComputedStyle& style) {
         style = parent;
         style.opacity = 1.0f;
         style.display_none = false;
+        style.overflow_visible = false;
+        std::vector<const detail::CssRule*> matched;
+        if (!css_rules_.empty()) {
+            const XmlElement e(n);
+            for (const std::size_t i : candidate_rules(n)) {
+                const detail::CssRule& r = css_rules_[i];
+                if (detail::selector_matches(r.selector, e)) matched.push_back(&r);
+            }
+            std::stable_sort(matched.begin(), matched.end(),
+                             [](const detail::CssRule* a, const detail::CssRule* b) {
+                                 if (a->selector.specificity != b->selector.specificity) {
+                                     return a->selector.specificity < b->selector.specificity;
+                                 }
+                                 return a->order < b->order;
+                             });
+        }
+        auto apply_sheet = [&](bool important) {
+            for (const detail::CssRule* r : matched) {
+                for (const detail::Declaration& d : r->declarations) {
+                    if (d.important != important || !is_property(d.name)) continue;
+                    apply(n, d.name, d.value, parent, style);
+                }
+            }
+        };
         std::optional<std::string> style_attr;
         for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
             if (a->ns != nullptr) continue;
@@ -533,13 +914,13 @@ class Builder {
             std::unique_ptr<xmlChar, XmlCharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
             apply(n, name, v ? reinterpret_cast<const char*>(v.get()) : "", parent, style);
         }
-        if (style_attr) {
-            const std::vector<detail::Declaration> decls = detail::parse_declarations(*style_attr);
-            for (int pass = 0; pass < 2; ++pass) {
-                for (const detail::Declaration& d : decls) {
-                    if (d.important != (pass == 1) || !is_property(d.name)) continue;
-                    apply(n, d.name, d.value, parent, style);
-                }
+        std::vector<detail::Declaration> decls;
+        if (style_attr) decls = detail::parse_declarations(*style_attr);
+        for (int pass = 0; pass < 2; ++pass) {
+            apply_sheet(pass == 1);
+            for (const detail::Declaration& d : decls) {
+                if (d.important != (pass == 1) || !is_property(d.name)) continue;
+                apply(n, d.name, d.value, parent, style);
             }
         }
     }
@@ -568,6 +949,8 @@ class Builder {
             "marker-mid",
             "marker-end",
             "marker",
+            "font-size",
+            "overflow",
         };
         return std::find(std::begin(kProperties), std::end(kProperties), name) !=
                std::end(kProperties);
@@ -576,7 +959,13 @@ class Builder {
     // ------------------------------------------------------------------ geometry attributes
 
     Transform parse_transform_attr(const xmlNode* n, const std::string& text) {
-        if (const std::optional<Transform> t = detail::parse_transform(text)) return *t;
+        if (const std::optional<Transform> t = detail::parse_transform(text)) {
+            const bool in_range =
+                std::abs(t->a()) <= kMaxCoordinate && std::abs(t->b()) <= kMaxCoordinate &&
+                std::abs(t->c()) <= kMaxCoordinate && std::abs(t->d()) <= kMaxCoordinate &&
+                std::abs(t->e()) <= kMaxCoordinate && std::abs(t->f()) <= kMaxCoordinate;
+            if (t->is_finite() && in_range) return *t;
+        }
         // resvg's structure/transform and shapes/path/invalid-transform tests: an invalid
         // list is ignored and the element renders untransformed.
         warn(n, "transform", "invalid transform '" + text + "' ignored");
@@ -592,7 +981,12 @@ class Builder {
             warn(n, name, "invalid " + std::string(name) + " '" + *v + "' ignored");
             return fallback;
         }
-        return detail::resolve_length(*len, axis, context_);
+        const double px = detail::resolve_length(*len, axis, context_);
+        if (!std::isfinite(px) || std::abs(px) > kMaxCoordinate) {
+            warn(n, name, std::string(name) + " '" + *v + "' is out of range; ignored");
+            return fallback;
+        }
+        return px;
     }
     // A length attribute that may be absent ("auto" for rx/ry).
     std::optional<double> optional_length_attr(const xmlNode* n, std::string_view name,
@@ -604,14 +998,21 @@ class Builder {
             warn(n, name, "invalid " + std::string(name) + " '" + *v + "' ignored");
             return std::nullopt;
         }
-        return detail::resolve_length(*len, axis, context_);
+        const double px = detail::resolve_length(*len, axis, context_);
+        if (!std::isfinite(px) || std::abs(px) > kMaxCoordinate) {
+            warn(n, name, std::string(name) + " '" + *v + "' is out of range; ignored");
+            return std::nullopt;
+        }
+        return px;
     }
 
     std::optional<ViewBox> parse_view_box(const xmlNode* n) {
         const std::optional<std::string> v = attribute(n, "viewBox");
         if (!v) return std::nullopt;
         const auto [nums, complete] = detail::parse_number_list(*v);
-        if (!complete || nums.size() != 4 || !(nums[2] > 0.0) || !(nums[3] > 0.0)) {
+        const bool in_range = std::all_of(
+            nums.begin(), nums.end(), [](double num) { return std::abs(num) <= kMaxCoordinate; });
+        if (!complete || nums.size() != 4 || !(nums[2] > 0.0) || !(nums[3] > 0.0) || !in_range) {
             warn(n, "viewBox", "invalid viewBox '" + *v + "' ignored");
             return std::nullopt;
         }
@@ -669,6 +1070,19 @@ class Builder {
 
     void build_element(const xmlNode* n, const ComputedStyle& parent_style,
                        std::vector<Node>& out) {
+        if (fatal_) return;
+        // A safety net behind analyze(), which refuses such documents before building.
+        if (++built_elements_ > kMaxExpandedElements || depth_ >= kMaxNestingDepth) {
+            set_fatal(n, "too many or too deeply nested elements (limit)");
+            return;
+        }
+        struct DepthGuard {
+            int& depth;
+            explicit DepthGuard(int& d) : depth(d) { ++depth; }
+            ~DepthGuard() { --depth; }
+            DepthGuard(const DepthGuard&) = delete;
+            DepthGuard& operator=(const DepthGuard&) = delete;
+        } guard(depth_);
         const std::string_view name = element_name(n);
         static constexpr std::string_view kSilent[] = {
             "defs",           "title",   "desc",     "metadata", "linearGradient",
@@ -676,33 +1090,71 @@ class Builder {
             "symbol",         "style",   "script",   "filter",
         };
         if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) {
-            // Not rendered directly (defs' children are templates; the rest are resources
-            // or metadata). TODO(#4, #6): paint servers, clips, masks and use.
-            if (name == "style") warn(n, "", "<style> sheets are not supported yet");
+            // Not rendered directly (defs' children are templates, symbols render through
+            // use; the rest are resources or metadata). TODO(#4, #6): paint servers, clips,
+            // masks.
             return;
         }
+        if (!conditions_pass(n)) return;  // SVG 2 §5.8.2: not rendered, like display none.
         ComputedStyle style;
         compute_style(n, parent_style, style);
         if (style.display_none) return;
+        // Lengths of this element resolve against its own font size.
+        const double saved_font_size = context_.font_size;
+        context_.font_size = style.font_size;
+        build_styled_element(n, name, style, out);
+        context_.font_size = saved_font_size;
+    }
 
+    void build_styled_element(const xmlNode* n, std::string_view name, const ComputedStyle& style,
+                              std::vector<Node>& out) {
         Transform transform;
         if (const std::optional<std::string> t = attribute(n, "transform")) {
             transform = parse_transform_attr(n, *t);
         }
 
-        if (name == "g" || name == "a") {  // A link renders as a group (SVG 2 §16.3).
+        if (name == "g" || name == "a" || name == "switch") {
+            // A link renders as a group (SVG 2 §16.3); a switch as a group of its first child
+            // whose conditions pass (SVG 2 §5.8.3).
             Group g;
             g.transform = transform;
             g.opacity = style.opacity;
-            build_children(n, style, g.children);
+            if (name == "switch") {
+                for (const xmlNode* c = n->children; c != nullptr; c = c->next) {
+                    // Unknown elements are skipped too (resvg's switch/non-SVG-child).
+                    if (!is_svg_element(c) || !is_known_element(element_name(c)) ||
+                        !conditions_pass(c)) {
+                        continue;
+                    }
+                    build_element(c, style, g.children);
+                    break;
+                }
+            } else {
+                build_children(n, style, g.children);
+            }
             out.push_back(Node{std::move(g)});
             return;
         }
         if (name == "svg") {
-            // TODO(#6): nested svg viewports (x, y, size, viewBox, clip).
-            warn(n, "", "nested <svg> is not supported yet");
+            const double x = length_attr(n, "x", LengthAxis::kX, 0.0);
+            const double y = length_attr(n, "y", LengthAxis::kY, 0.0);
+            const double w = length_attr(n, "width", LengthAxis::kX, context_.viewport_width);
+            const double h = length_attr(n, "height", LengthAxis::kY, context_.viewport_height);
+            build_viewport(n, n, style, transform, x, y, w, h, out);
             return;
         }
+        if (name == "use") {
+            build_use(n, style, transform, out);
+            return;
+        }
+        build_shape(n, name, style, transform, out);
+    }
+
+    // A basic shape or path. Kept out of build_styled_element, which recurses through groups
+    // and use: its locals would otherwise sit in every level's stack frame.
+    [[gnu::noinline]] void build_shape(const xmlNode* n, std::string_view name,
+                                       const ComputedStyle& style, const Transform& transform,
+                                       std::vector<Node>& out) {
         std::optional<Path> path;
         bool fill_allowed = true;
         if (name == "rect") {
@@ -724,7 +1176,12 @@ class Builder {
         } else if (name == "polyline" || name == "polygon") {
             path = poly_path(n, name == "polygon");
         } else if (name == "path") {
-            if (const std::optional<std::string> d = attribute(n, "d")) {
+            const std::optional<std::string> d = attribute(n, "d");
+            if (d && d->size() > kMaxPathDataBytes) {
+                warn(n, "d",
+                     "path data longer than " + std::to_string(kMaxPathDataBytes) +
+                         " bytes (limit); path skipped");
+            } else if (d) {
                 PathDataResult r = parse_path_data(*d);
                 if (r.error_offset) {
                     warn(n, "d",
@@ -750,6 +1207,102 @@ class Builder {
         g.transform = transform;
         g.opacity = style.opacity;
         g.children.push_back(Node{std::move(*shape)});
+        out.push_back(Node{std::move(g)});
+    }
+
+    // A viewport (nested svg, or a symbol or svg instanced by use): `content` holds the
+    // children and the viewBox, `sized` is where x/y/width/height came from. SVG 2 §8.2.
+    void build_viewport(const xmlNode* sized, const xmlNode* content, const ComputedStyle& style,
+                        const Transform& transform, double x, double y, double w, double h,
+                        std::vector<Node>& out) {
+        // SVG 2 §8.2: a zero width or height disables rendering (negative is an error).
+        if (!(w > 0.0) || !(h > 0.0)) return;
+        const std::optional<ViewBox> vb = parse_view_box(content);
+        Group g;
+        g.transform = transform * Transform::translate(x, y);
+        if (vb) g.transform = g.transform * view_box_transform(*vb, content, w, h);
+        g.opacity = style.opacity;
+        if (!style.overflow_visible) {
+            // TODO(#6): the viewport clip needs clipping in the scene and the renderers.
+            warn(sized, "",
+                 "clipping to the <" + std::string(element_name(content)) +
+                     "> viewport is not supported yet; content is not clipped");
+        }
+        const LengthContext saved = context_;
+        context_.viewport_width = vb ? vb->width : w;
+        context_.viewport_height = vb ? vb->height : h;
+        build_children(content, style, g.children);
+        context_ = saved;
+        out.push_back(Node{std::move(g)});
+    }
+
+    // `use` (SVG 2 §5.6): a group translated by x/y holding an instance of the target, which
+    // inherits from the use element, not from its own parent.
+    void build_use(const xmlNode* n, const ComputedStyle& style, const Transform& transform,
+                   std::vector<Node>& out) {
+        const std::optional<std::string> href = href_attribute(n);
+        if (!href) return;
+        const xmlNode* target = use_target(n);
+        if (target == nullptr) {
+            const std::string_view ref = trim(*href);
+            warn(n, "href",
+                 ref.empty() || ref.front() == '#'
+                     ? "use references a missing element '" + std::string(ref) + "'"
+                     : "external use reference '" + std::string(ref) + "' is not supported");
+            return;
+        }
+        const auto info = use_info_.find(n);
+        if (info == use_info_.end() || info->second.cyclic) {
+            warn(n, "href",
+                 "use reference '" + std::string(trim(*href)) + "' is recursive; not rendered");
+            return;
+        }
+        if (!is_svg_element(target)) return;
+        // An element inside a non-SVG element is not rendered, so neither is its instance
+        // (resvg's xlink-to-a-child-of-a-non-SVG-element).
+        for (const xmlNode* p = target->parent; p != nullptr && p->type == XML_ELEMENT_NODE;
+             p = p->parent) {
+            if (!is_svg_element(p)) return;
+        }
+        const double x = length_attr(n, "x", LengthAxis::kX, 0.0);
+        const double y = length_attr(n, "y", LengthAxis::kY, 0.0);
+        const std::string_view target_name = element_name(target);
+        if (target_name == "symbol" || target_name == "svg") {
+            if (!conditions_pass(target)) return;
+            ComputedStyle target_style;
+            compute_style(target, style, target_style);
+            if (target_style.display_none) return;
+            // width/height on the use override the target's; both default to 100%.
+            auto size = [&](std::string_view attr, LengthAxis axis, double fallback) {
+                if (attribute(n, attr)) return length_attr(n, attr, axis, fallback);
+                return length_attr(target, attr, axis, fallback);
+            };
+            const double w = size("width", LengthAxis::kX, context_.viewport_width);
+            const double h = size("height", LengthAxis::kY, context_.viewport_height);
+            Transform t = transform * Transform::translate(x, y);
+            if (target_name == "svg") {
+                // As a nested svg: its transform, then its x/y.
+                if (const std::optional<std::string> st = attribute(target, "transform")) {
+                    t = t * parse_transform_attr(target, *st);
+                }
+                t = t * Transform::translate(length_attr(target, "x", LengthAxis::kX, 0.0),
+                                             length_attr(target, "y", LengthAxis::kY, 0.0));
+            } else if (attribute(target, "transform")) {
+                // SVG 1.1 has no transform on symbol and Chromium and resvg ignore it (resvg's
+                // symbol/with-transform); SVG 2 would apply it.
+                warn(target, "transform", "transform on <symbol> is ignored");
+            }
+            Group g;
+            g.transform = t;
+            g.opacity = style.opacity;
+            build_viewport(n, target, target_style, Transform(), 0.0, 0.0, w, h, g.children);
+            out.push_back(Node{std::move(g)});
+            return;
+        }
+        Group g;
+        g.transform = transform * Transform::translate(x, y);
+        g.opacity = style.opacity;
+        build_element(target, style, g.children);
         out.push_back(Node{std::move(g)});
     }
 
@@ -895,6 +1448,15 @@ class Builder {
     std::unordered_map<std::string, const xmlNode*> ids_;
     std::vector<Diagnostic> diagnostics_;
     LengthContext context_;
+    std::vector<detail::CssRule> css_rules_;
+    std::unordered_map<std::string, std::vector<std::size_t>> rule_index_;
+    std::vector<std::size_t> universal_rules_;
+    std::unordered_map<const xmlNode*, UseInfo> use_info_;
+    std::optional<std::string> fatal_;  // A limit error: the document is refused.
+    std::size_t element_count_ = 0;
+    std::size_t built_elements_ = 0;
+    int depth_ = 0;
+    bool non_positive_size_ = false;
 };
 
 }  // namespace

@@ -28,3 +28,13 @@ endfunction()
 # Cairo's curve stroker (2), dashes with zero gaps (1), and three where we follow the SVG 2
 # specification over resvg (Q/vw/vh/vi/vb units, negative stroke-width).
 vellum_conformance_test(conformance_geom_cairo SET geom BACKEND cairo MIN_MATCHES 190)
+
+# 130 tests; rsvg-convert matches 92. Reached 47 with the SVG-reader structure work (use,
+# nested svg, symbol, switch, <style>); clipPath, mask, image and the nested-viewport clip
+# need scene and renderer support (issue #6, later rounds).
+vellum_conformance_test(conformance_structure_cairo SET structure BACKEND cairo MIN_MATCHES 45)
+
+# The GL backend must match at least as many as the Cairo reference (issue #3). 192 at the time
+# of writing: the four SVG 2 choices above, no-size's quarter-pixel grid, and
+# control-points-clamping-1 (0.53 % against the 0.5 % rule).
+vellum_conformance_test(conformance_geom_gl SET geom BACKEND gl MIN_MATCHES 190)
