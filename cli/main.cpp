@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "vellum/cairo_ref/cairo_renderer.h"
@@ -15,6 +16,7 @@
 #include "vellum/image/diff.h"
 #include "vellum/image/png.h"
 #include "vellum/svg/svg.h"
+#include "vellum/text/font_database.h"
 
 namespace {
 
@@ -57,7 +59,7 @@ int input_error(const std::string& message) {
     return kExitBadInput;
 }
 
-// Text-related options are accepted and kept for the text issue; nothing reads them yet.
+// The font options: they build the FontDatabase text is laid out with (make_font_database).
 struct FontOptions {
     std::vector<std::string> font_dirs;
     bool skip_system_fonts = false;
@@ -188,6 +190,33 @@ std::optional<std::string> parse_render_args(const std::vector<std::string>& arg
     return std::nullopt;
 }
 
+// The font database for <text>: --font-dir directories first (in order), system fonts unless
+// --skip-system-fonts, then the family mappings that were given. An unreadable --font-dir is
+// a warning, not an error: the text then falls back to whatever fonts remain.
+std::unique_ptr<text::FontDatabase> make_font_database(const FontOptions& options) {
+    text::FontDatabaseOptions db_options;
+    db_options.skip_system_fonts = options.skip_system_fonts;
+    auto db = std::make_unique<text::FontDatabase>(db_options);
+    for (const std::string& dir : options.font_dirs) {
+        if (Result<int> added = db->add_font_dir(dir); !added) {
+            std::fprintf(stderr, "vellum: warning: --font-dir %s: %s\n", dir.c_str(),
+                         added.error().message.c_str());
+        }
+    }
+    const std::pair<const std::string*, text::GenericFamily> generics[] = {
+        {&options.serif_family, text::GenericFamily::kSerif},
+        {&options.sans_serif_family, text::GenericFamily::kSansSerif},
+        {&options.cursive_family, text::GenericFamily::kCursive},
+        {&options.fantasy_family, text::GenericFamily::kFantasy},
+        {&options.monospace_family, text::GenericFamily::kMonospace},
+    };
+    for (const auto& [family, generic] : generics) {
+        if (!family->empty()) db->set_generic_family(generic, *family);
+    }
+    if (!options.default_family.empty()) db->set_default_family(options.default_family);
+    return db;
+}
+
 int run_render(const std::vector<std::string>& argv) {
     RenderArgs args;
     if (const std::optional<std::string> err = parse_render_args(argv, args)) {
@@ -195,6 +224,8 @@ int run_render(const std::vector<std::string>& argv) {
     }
     SvgOptions svg_options;
     svg_options.filename = args.input == "-" ? "<stdin>" : args.input;
+    const std::unique_ptr<text::FontDatabase> fonts = make_font_database(args.fonts);
+    svg_options.fonts = fonts.get();
     Result<SvgDocument> doc = load_svg(args.input, svg_options);
     if (!doc) return input_error(doc.error().message);
     if (args.verbose) {

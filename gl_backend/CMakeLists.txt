@@ -1,5 +1,7 @@
 # The OpenGL stencil-then-cover backend (issue #3): OSMesa by default, EGL on GPUs. GL entry
 # points are loaded at run time (src/gl_api.cpp), so nothing links libGL.
+# Threads: render_to_png encodes one band on a worker thread while the next renders.
+find_package(Threads REQUIRED)
 vellum_module(gl_backend
     SOURCES
         src/gl_api.cpp
@@ -7,7 +9,7 @@ vellum_module(gl_backend
         src/gl_plan.cpp
         src/gl_renderer.cpp
     PUBLIC_DEPS vellum::scene
-    PRIVATE_DEPS vellum::vector PkgConfig::OSMESA PkgConfig::EGL)
+    PRIVATE_DEPS vellum::vector PkgConfig::OSMESA PkgConfig::EGL Threads::Threads)
 
 # The private headers, for tests that reach the planner (STYLE.md: internals through an
 # internal interface target, not by making them public).

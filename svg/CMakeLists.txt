@@ -7,7 +7,9 @@ vellum_module(svg
         src/path_data.cpp
         src/style.cpp
         src/svg.cpp
-    PUBLIC_DEPS vellum::scene
+        src/text.cpp
+    # vellum::text is public: SvgOptions::fonts is a text::FontDatabase that callers build.
+    PUBLIC_DEPS vellum::scene vellum::text
     PRIVATE_DEPS PkgConfig::LIBXML2)
 
 # Tests reach the private value parsers (colours, lengths, transforms) through this target

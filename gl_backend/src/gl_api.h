@@ -30,6 +30,7 @@ namespace vellum::gl {
     X(PFNGLFINISHPROC, Finish)                                                 \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                         \
+    X(PFNGLFLUSHPROC, Flush)                                                   \
     X(PFNGLREADBUFFERPROC, ReadBuffer)                                         \
     X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                         \
     X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                               \

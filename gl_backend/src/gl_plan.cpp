@@ -135,6 +135,7 @@ struct Builder {
     const RenderOptions& options;
     Plan& plan;
     const PlanConfig& config;
+    const SegmentSink& sink;
     BatchGrid grid;
     std::vector<BatchBuild>& batches;  // batches[k - 1] is batch k of the open segment
     std::size_t used = 0;              // batches in use (the rest is spare capacity)
@@ -143,10 +144,11 @@ struct Builder {
     FlatPath& flat;  // reused between paths
     int depth = 0;
 
-    Builder(const RenderOptions& o, Plan& p, const PlanConfig& c)
+    Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
         : options(o),
           plan(p),
           config(c),
+          sink(s),
           grid(o.width_px, o.height_px),
           batches(p.scratch),
           flat(p.scratch_flat) {}
@@ -160,14 +162,37 @@ struct Builder {
         return batches[n - 1];
     }
 
-    Range append(const std::vector<Vertex>& v) {
+    Range append(std::vector<Vertex>& v) {
         Range r{static_cast<std::uint32_t>(plan.vertices.size()),
                 static_cast<std::uint32_t>(v.size())};
+        if (plan.vertices.empty() && v.size() > plan.vertices.capacity()) {
+            // The frame's first (often only) range: take the buffer instead of copying it
+            // (megabytes for 2,000 banded covers); the scratch keeps the old one's capacity.
+            plan.vertices.swap(v);
+            v.clear();
+            return r;
+        }
         plan.vertices.insert(plan.vertices.end(), v.begin(), v.end());
         return r;
     }
 
     void flush_segment() {
+        const std::size_t first_new = plan.vertices.size();
+        // One reservation for the whole segment: growing by doubling would copy (and fault
+        // in) the frame's vertices several times over on a first frame.
+        std::size_t total = plan.vertices.size();
+        for (std::size_t k = 0; k < used; ++k) {
+            const BatchBuild& b = batches[k];
+            total += b.mask_clear.size() + b.mask_area.size() + b.stencil[0].size() +
+                     b.stencil[1].size() + b.cover_stencil.size() + b.cover.size();
+        }
+        // (Unless the first range alone is most of it: append then takes its buffer.)
+        std::size_t biggest = 0;
+        for (std::size_t k = 0; k < used; ++k) biggest = std::max(biggest, batches[k].cover.size());
+        const bool take_first = plan.vertices.empty() && 2 * biggest > total;
+        if (total > plan.vertices.capacity() && !take_first) {
+            plan.vertices.reserve(std::max(total, 2 * plan.vertices.capacity()));
+        }
         for (std::size_t k = 0; k < used; ++k) {
             BatchBuild& b = batches[k];
             Step step;
@@ -191,18 +216,48 @@ struct Builder {
             plan.atlas_height = std::max(plan.atlas_height, p.height);
         }
         page = -1;
+        // A pass over the new vertices: cheap next to writing them, and it cannot miss a mode.
+        std::uint32_t modes = plan.modes;
+        for (std::size_t i = first_new; i < plan.vertices.size(); ++i) {
+            modes |= 1u << static_cast<unsigned>(plan.vertices[i].mode);
+        }
+        plan.modes = modes;
+        if (sink && !plan.steps.empty()) {
+            sink(plan);
+            plan.vertices.clear();
+            plan.steps.clear();
+            plan.pages.clear();
+            plan.atlas_width = plan.atlas_height = 0;
+            plan.modes = 0;
+        }
+    }
+
+    // Vertices collected in the open segment's batches.
+    std::size_t segment_vertices() const {
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < used; ++k) {
+            const BatchBuild& b = batches[k];
+            n += b.mask_clear.size() + b.mask_area.size() + b.stencil[0].size() +
+                 b.stencil[1].size() + b.cover_stencil.size() + b.cover.size();
+        }
+        return n;
     }
 
     // Places a w × h rectangle in the open segment's atlas page (shelf packing), or returns
     // false when the page is full (the caller ends the segment) or the rectangle too large.
     bool atlas_alloc(int w, int h, int& ax, int& ay) {
         const int page_w = std::max(kAtlasMinWidth, options.width_px);
-        const int page_h = static_cast<int>(kAtlasPageFloats / static_cast<std::size_t>(page_w));
+        int page_h = static_cast<int>(kAtlasPageTexels / static_cast<std::size_t>(page_w));
+        if (sink) page_h = std::min(page_h, kSinkAtlasRows);
         if (w > page_w || h > page_h) return false;
         if (page < 0) {
-            plan.pages.push_back(AtlasPage{page_w, 0, plan.atlas_data.size()});
+            plan.pages.push_back(AtlasPage{page_w, 0});
             page = static_cast<int>(plan.pages.size()) - 1;
             shelf_x = shelf_y = shelf_h = 0;
+            // Default-initialised (not zeroed): untouched rows stay virtual memory.
+            if (plan.atlas_buffers.size() < plan.pages.size()) {
+                plan.atlas_buffers.emplace_back(new std::uint8_t[kAtlasPageTexels]);
+            }
         }
         if (shelf_x + w > page_w) {
             shelf_y += shelf_h;
@@ -214,10 +269,6 @@ struct Builder {
         ay = shelf_y;
         shelf_x += w;
         shelf_h = std::max(shelf_h, h);
-        const AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
-        const std::size_t need = p.offset + static_cast<std::size_t>(page_w) *
-                                                static_cast<std::size_t>(shelf_y + shelf_h);
-        if (plan.atlas_data.size() < need) plan.atlas_data.resize(need);
         return true;
     }
 
@@ -309,6 +360,7 @@ struct Builder {
 
     void add_flat(FillRule rule, const PremulColor& color) {
         if (color.a <= 0.0f) return;
+        if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
         const PixelRect rect = pixel_rect(flat.bounds, options.width_px, options.height_px);
         if (rect.empty()) return;
         std::size_t contours = 0;
@@ -355,16 +407,16 @@ struct Builder {
                 // Its own texels in the atlas: it only has to draw after what it overlaps.
                 const int index = std::max(1, any);
                 const AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
-                float* dst = plan.atlas_data.data() + p.offset +
-                             static_cast<std::size_t>(ay) * static_cast<std::size_t>(p.width) +
-                             static_cast<std::size_t>(ax);
+                std::uint8_t* dst =
+                    plan.atlas_buffers[static_cast<std::size_t>(page)].get() +
+                    static_cast<std::size_t>(ay) * static_cast<std::size_t>(p.width) +
+                    static_cast<std::size_t>(ax);
                 plan.scratch_spans.clear();
-                accumulate_coverage(flat, rect.x0, rect.y0, w, h, plan.scratch_acc, dst,
-                                    static_cast<std::size_t>(p.width), &plan.scratch_spans);
+                accumulate_coverage_u8(flat, rule, rect.x0, rect.y0, w, h, plan.scratch_coverage,
+                                       dst, static_cast<std::size_t>(p.width), &plan.scratch_spans);
                 std::vector<Vertex>& cover = batch(index).cover;
                 const std::size_t first = cover.size();
-                const Mode mode =
-                    rule == FillRule::kNonZero ? Mode::kAtlasNonZero : Mode::kAtlasEvenOdd;
+                const Mode mode = Mode::kAtlasCoverage;
                 // Cover bands of 4 rows, each only as wide as its non-zero columns: strokes
                 // and curvy fills leave most of their rectangle empty, and every covered
                 // fragment costs a texel fetch and a blend.
@@ -421,13 +473,31 @@ struct Builder {
         return solid.color.with_opacity(opacity).premultiplied();
     }
 
+    // Whether the path's control bounds grown by `margin` user units can reach the target:
+    // a band or tile of a large output skips what lies wholly outside it before the costly
+    // flatten and stroke (the control points' hull holds the curve).
+    bool may_touch_target(const Shape& shape, const Transform& xf, float margin) const {
+        const Rect b = shape.path->control_bounds();
+        const Rect d = xf.map_rect(
+            Rect::from_ltrb(b.left - margin, b.top - margin, b.right + margin, b.bottom + margin));
+        // One pixel of slack: the AA fringe (pixel_rect) reaches a pixel past the bounds.
+        return !(d.right < -1.0f || d.bottom < -1.0f ||
+                 d.left > static_cast<float>(options.width_px) + 1.0f ||
+                 d.top > static_cast<float>(options.height_px) + 1.0f);
+    }
+
     void add_shape(const Shape& shape, const Transform& xf) {
         if (!shape.path || shape.path->empty()) return;
-        if (shape.fill) {
+        if (shape.fill && may_touch_target(shape, xf, 0.0f)) {
             flatten(*shape.path, xf, options.approximation, flat);
             add_flat(shape.fill->rule, paint_color(shape.fill->paint, shape.fill->opacity));
         }
-        if (shape.stroke && shape.stroke->style.width > 0.0f) {
+        // A stroke reaches at most width/2 × the miter limit past the path (miter joins), or
+        // width/2 × √2 (square caps); 1.5 stands in for √2 with margin.
+        if (shape.stroke && shape.stroke->style.width > 0.0f &&
+            may_touch_target(shape, xf,
+                             0.5f * shape.stroke->style.width *
+                                 std::max(shape.stroke->style.miter_limit, 1.5f))) {
             // The stroker works in user units: the device tolerance shrunk by the scale.
             const double scale = std::max(xf.max_scale(), 1e-9);
             const auto tolerance =
@@ -461,6 +531,7 @@ struct Builder {
         quad(q, PixelRect{0, 0, options.width_px, options.height_px}, Mode::kComposite,
              PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
         plan.steps.push_back(Step{Step::Kind::kPopLayer, {}, append(q)});
+        plan.modes |= 1u << static_cast<unsigned>(Mode::kComposite);
     }
 
     void add_children(const Group& group, const Transform& xf) {
@@ -565,12 +636,27 @@ double right_share(double u0, double u1) {
 
 }  // namespace
 
-void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
-                         std::vector<double>& acc, float* winding, std::size_t stride,
-                         std::vector<std::pair<int, int>>* spans) {
+namespace {
+
+// The shared core of accumulate_coverage{,_u8}: accumulates deltas into s.deltas (all zero
+// on entry, left all zero), then calls emit(row, lo, hi, sums, tail) per row: the row's prefix
+// sums are 0 left of column lo, sums[lo, hi) in [lo, hi), and `tail` from hi to the width
+// (non-zero only where the path runs off the rectangle's right side). Only the columns a row's
+// edges touched are summed and cleared, so a thin stroke's empty interior costs nothing here.
+template <typename Emit>
+void accumulate_rows(const FlatPath& flat, int x0, int y0, int width, int height,
+                     CoverageScratch& s, Emit&& emit) {
     // Deltas in double: a row's prefix sum over a thousand columns would drift in float.
-    acc.assign(static_cast<std::size_t>(width + 1) * static_cast<std::size_t>(height), 0.0);
+    // Row stride width + 1 (the delta past the last column); only grown, never cleared
+    // wholesale: each row zeroes the columns it touched once read, so a path costs its edges,
+    // not a memset of its whole rectangle.
+    std::vector<double>& acc = s.deltas;
     const auto row_stride = static_cast<std::size_t>(width + 1);
+    const std::size_t need = row_stride * static_cast<std::size_t>(height);
+    if (acc.size() < need) acc.resize(need, 0.0);
+    // Per row, the touched delta columns [lo, hi), hi ≤ width + 1; empty as {width, 0}.
+    std::vector<std::pair<int, int>>& rows = s.rows;
+    rows.assign(static_cast<std::size_t>(height), {width, 0});
     const auto add_segment = [&](double ax, double ay, double bx, double by) {
         // Going down only; the sign carries the direction.
         double sign = 1.0;
@@ -598,12 +684,20 @@ void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int he
             // the prefix sum starts at column 0, so columns left of the rectangle (a path
             // running off the target) fold into its first delta.
             double previous = 0.0;
-            for (int i = std::max(c0, 0); i <= c1 && i < width; ++i) {
+            auto& [lo, hi] = rows[static_cast<std::size_t>(row)];
+            const int first = std::clamp(c0, 0, width);
+            for (int i = first; i <= c1 && i < width; ++i) {
                 const double c = sign * dy * right_share(xt - i, xb - i);
                 line[i] += c - previous;
                 previous = c;
             }
-            if (c1 + 1 <= width) line[std::max(c1 + 1, 0)] += sign * dy - previous;
+            int last = std::min(c1, width - 1);
+            if (c1 + 1 <= width) {
+                last = std::max(c1 + 1, 0);
+                line[last] += sign * dy - previous;
+            }
+            lo = std::min(lo, std::min(first, last));
+            hi = std::max(hi, last + 1);
         }
     };
     for (const Contour& c : flat.contours) {
@@ -616,36 +710,113 @@ void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int he
         }
     }
     for (int row = 0; row < height; ++row) {
+        double* line = acc.data() + static_cast<std::size_t>(row) * row_stride;
+        const auto [lo, touched_hi] = rows[static_cast<std::size_t>(row)];
+        if (lo >= touched_hi) {
+            emit(row, width, width, static_cast<const double*>(line), 0.0);
+            continue;
+        }
+        const int hi = std::min(touched_hi, width);  // the delta at `width` is never shown
         double sum = 0.0;
-        const double* line = acc.data() + static_cast<std::size_t>(row) * row_stride;
-        float* out = winding + static_cast<std::size_t>(row) * stride;
-        int first = width, last = 0;
-        for (int i = 0; i < width; ++i) {
+        for (int i = lo; i < hi; ++i) {
             sum += line[i];
-            out[i] = static_cast<float>(sum);
-            // Below 1e-6 a pixel rounds to nothing in 8 bits; it is residue of the sums.
-            if (std::fabs(sum) > 1e-6) {
-                first = std::min(first, i);
-                last = i + 1;
-            }
+            line[i] = sum;
         }
-        if (spans != nullptr) {
-            spans->push_back(first < last ? std::pair<int, int>{first, last}
-                                          : std::pair<int, int>{0, 0});
-        }
+        emit(row, lo, hi, static_cast<const double*>(line), sum);
+        std::fill(line + lo, line + touched_hi, 0.0);
     }
 }
 
+}  // namespace
+
+void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
+                         std::vector<double>& acc, float* winding, std::size_t stride,
+                         std::vector<std::pair<int, int>>* spans) {
+    CoverageScratch s;
+    s.deltas.swap(acc);
+    accumulate_rows(flat, x0, y0, width, height, s,
+                    [&](int row, int lo, int hi, const double* sums, double tail) {
+                        float* out = winding + static_cast<std::size_t>(row) * stride;
+                        std::fill(out, out + lo, 0.0f);
+                        for (int i = lo; i < hi; ++i) out[i] = static_cast<float>(sums[i]);
+                        std::fill(out + hi, out + width, static_cast<float>(tail));
+                        if (spans == nullptr) return;
+                        // Below 1e-6 a pixel rounds to nothing in 8 bits; residue of the sums.
+                        int first = width, last = 0;
+                        for (int i = 0; i < width; ++i) {
+                            if (std::fabs(out[i]) > 1e-6f) {
+                                first = std::min(first, i);
+                                last = i + 1;
+                            }
+                        }
+                        spans->push_back(first < last ? std::pair<int, int>{first, last}
+                                                      : std::pair<int, int>{0, 0});
+                    });
+    acc.swap(s.deltas);
+}
+
+namespace {
+
+// 8-bit coverage of winding integral w under `rule`: the shader's old rules moved here,
+// min(|w|, 1) or the triangle wave of |w| for even-odd, rounded to nearest (GL reads R8 back
+// as byte / 255).
+std::uint8_t coverage_byte(double w, bool even_odd) {
+    w = std::fabs(w);
+    if (even_odd) w = 1.0 - std::fabs(1.0 - std::fmod(w, 2.0));
+    return static_cast<std::uint8_t>(std::clamp(w, 0.0, 1.0) * 255.0 + 0.5);
+}
+
+}  // namespace
+
+void accumulate_coverage_u8(const FlatPath& flat, FillRule rule, int x0, int y0, int width,
+                            int height, CoverageScratch& scratch, std::uint8_t* coverage,
+                            std::size_t stride, std::vector<std::pair<int, int>>* spans) {
+    const bool even_odd = rule == FillRule::kEvenOdd;
+    accumulate_rows(flat, x0, y0, width, height, scratch,
+                    [&](int row, int lo, int hi, const double* sums, double tail) {
+                        std::uint8_t* out = coverage + static_cast<std::size_t>(row) * stride;
+                        std::fill(out, out + lo, std::uint8_t{0});
+                        // Convert, then find the span: two simple loops (the first vectorises for
+                        // nonzero) instead of one with a branch per pixel.
+                        if (even_odd) {
+                            for (int i = lo; i < hi; ++i) out[i] = coverage_byte(sums[i], true);
+                        } else {
+                            for (int i = lo; i < hi; ++i) {
+                                const double c = std::min(std::fabs(sums[i]), 1.0);
+                                out[i] = static_cast<std::uint8_t>(c * 255.0 + 0.5);
+                            }
+                        }
+                        int first = lo;
+                        while (first < hi && out[first] == 0) ++first;
+                        int last = hi;
+                        while (last > first && out[last - 1] == 0) --last;
+                        if (first >= last) {
+                            first = width;
+                            last = 0;
+                        }
+                        const std::uint8_t tail_byte = coverage_byte(tail, even_odd);
+                        std::fill(out + hi, out + width, tail_byte);
+                        if (tail_byte != 0 && hi < width) {
+                            first = std::min(first, hi);
+                            last = width;
+                        }
+                        if (spans != nullptr) {
+                            spans->push_back(first < last ? std::pair<int, int>{first, last}
+                                                          : std::pair<int, int>{0, 0});
+                        }
+                    });
+}
+
 void build_plan(const Scene& scene, const RenderOptions& options, Plan& plan,
-                const PlanConfig& config) {
+                const PlanConfig& config, const SegmentSink& sink) {
     plan.vertices.clear();
     plan.steps.clear();
     plan.pages.clear();
-    plan.atlas_data.clear();
     plan.atlas_width = plan.atlas_height = 0;
     plan.max_layer_depth = 0;
     plan.uses_mask = false;
-    Builder builder(options, plan, config);
+    plan.modes = 0;
+    Builder builder(options, plan, config, sink);
     builder.add_group(scene.root, options.view);
     builder.flush_segment();
 }

@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -25,8 +27,9 @@ enum class Mode : std::uint8_t {
     kComposite = 4,       ///< Layer texture × opacity (colour.a).
     kMaskArea = 5,        ///< Signed area of triangle (a, b, c) ∩ pixel, into the mask.
     kMaskClear = 6,       ///< Zero, into the mask (blending off).
-    kAtlasNonZero = 7,    ///< Like kCoverNonZero, reading the CPU atlas at pixel + (ax, ay).
-    kAtlasEvenOdd = 8,    ///< Like kCoverEvenOdd, reading the CPU atlas at pixel + (ax, ay).
+    /// Coverage (R8, fill rule already applied on the CPU) from the atlas at pixel + (ax, ay)
+    /// × colour.
+    kAtlasCoverage = 7,
 };
 
 /// One vertex of the frame's single vertex buffer. The triangle (a, b, c) is the same on every
@@ -57,17 +60,18 @@ struct Batch {
     int atlas_page = -1;
 };
 
-/// A page of the CPU mask atlas: CPU-accumulated windings of many paths, shelf-packed, rows
-/// top-down, `width` floats a row, at Plan::atlas_data[offset]. Paths in the atlas need no
-/// batching (their masks never share texels), so a whole segment covers in one draw.
+/// A page of the CPU mask atlas: CPU-accumulated coverage of many paths (fill rule applied,
+/// quantised to 8 bits: the output is 8-bit anyway), shelf-packed, rows top-down, `width`
+/// bytes a row, in Plan::atlas_buffers[index of the page]. Paths in the atlas need no batching
+/// (their masks never share texels), so a whole segment covers in one draw. Texels between the
+/// packed rectangles are never written nor read.
 struct AtlasPage {
     int width = 0;
     int height = 0;
-    std::size_t offset = 0;
 };
 
-/// Atlas pages hold at most this many floats (64 MiB), and are at least 4096 wide.
-inline constexpr std::size_t kAtlasPageFloats = std::size_t{16} << 20;
+/// Atlas pages hold at most this many texels (16 MiB of R8), and are at least 4096 wide.
+inline constexpr std::size_t kAtlasPageTexels = std::size_t{16} << 20;
 inline constexpr int kAtlasMinWidth = 4096;
 
 /// One step of a frame, in order.
@@ -90,24 +94,36 @@ struct BatchBuild {
     }
 };
 
+/// Working memory of accumulate_coverage_u8, reused between paths and frames. `deltas` is all
+/// zero between calls.
+struct CoverageScratch {
+    std::vector<double> deltas;
+    std::vector<std::pair<int, int>> rows;
+};
+
 /// A frame's geometry and steps.
 struct Plan {
     std::vector<Vertex> vertices;
     std::vector<Step> steps;
     std::vector<AtlasPage> pages;
-    /// The atlas pages' windings, back to back.
-    std::vector<float> atlas_data;
-    /// Widest atlas page of the frame (the atlas texture's size), 0 when none.
+    /// One buffer of kAtlasPageTexels bytes per atlas page, allocated uninitialised and kept
+    /// between frames: only the rows a frame packs are ever touched, so an unused tail costs no
+    /// page faults, and nothing is zeroed or moved as the atlas grows (it never reallocates).
+    std::vector<std::unique_ptr<std::uint8_t[]>> atlas_buffers;
+    /// Widest and tallest atlas page of the plan (of the chunk, with a sink), 0 when none.
     int atlas_width = 0;
     int atlas_height = 0;
     /// Deepest layer nesting (0 when no group needs a layer).
     int max_layer_depth = 0;
     /// Whether any step uses the float mask (the mask texture is made only then).
     bool uses_mask = false;
+    /// The Modes the plan's vertices use (the chunk's, with a sink), bit k for Mode k: the
+    /// renderer compiles a fragment shader for just these.
+    std::uint32_t modes = 0;
     /// Planner scratch (see BatchBuild); not part of the result.
     std::vector<BatchBuild> scratch;
     FlatPath scratch_flat;
-    std::vector<double> scratch_acc;
+    CoverageScratch scratch_coverage;
     std::vector<std::pair<int, int>> scratch_spans;
 };
 
@@ -127,9 +143,18 @@ inline constexpr int kMaxStencilWinding = 127;
 /// `scratch` is reused working memory. When `spans` is given it receives, per row, the half-open
 /// column range [first, last) holding every non-zero winding ({0, 0} for an empty row), so the
 /// cover can skip the empty parts of the rectangle.
+/// `scratch` must be all zero on entry (a fresh vector is) and is left all zero: each row is
+/// cleared as its prefix sum reads it, so no per-path clear of the whole rectangle is needed.
 void accumulate_coverage(const FlatPath& flat, int x0, int y0, int width, int height,
                          std::vector<double>& scratch, float* winding, std::size_t stride,
                          std::vector<std::pair<int, int>>* spans = nullptr);
+
+/// accumulate_coverage with `rule` applied on the CPU: writes 8-bit coverage, round(255 ·
+/// min(|w|, 1)) for nonzero or round(255 · triangle wave of |w|) for even-odd, and spans of
+/// the non-zero coverage bytes. Same scratch contract.
+void accumulate_coverage_u8(const FlatPath& flat, FillRule rule, int x0, int y0, int width,
+                            int height, CoverageScratch& scratch, std::uint8_t* coverage,
+                            std::size_t stride, std::vector<std::pair<int, int>>* spans = nullptr);
 
 /// The triangle (a, b, c) with each edge pushed outwards by 0.5·(|nx| + |ny|): a 3-point
 /// conservative footprint (it holds triangle_footprint's polygon). Returns 0 for a degenerate
@@ -145,9 +170,23 @@ struct PlanConfig {
     bool cpu_mask = false;
 };
 
-/// Builds the frame for `scene` under `options` (size, view, AA, tolerance).
+/// Receives a frame's plan segment by segment (see build_plan).
+using SegmentSink = std::function<void(Plan&)>;
+
+/// With a sink, a segment also ends after this many vertices, and atlas pages hold at most
+/// kSinkAtlasRows rows: the GL half then draws (and llvmpipe rasterises, on its own threads)
+/// one chunk while the next is planned, and memory stays bounded by a chunk (~4 MiB of atlas,
+/// ~3 MiB of vertices) instead of growing with the scene.
+inline constexpr std::size_t kSinkSegmentVertices = std::size_t{1} << 16;
+inline constexpr int kSinkAtlasRows = 1024;
+
+/// Builds the frame for `scene` under `options` (size, view, AA, tolerance). Without a sink
+/// the whole frame ends in `plan`. With one, `sink(plan)` is called after each segment with
+/// `plan` holding only the steps, vertices and atlas pages not yet passed on (ranges and page
+/// indices relative to those), which build_plan then clears; max_layer_depth and uses_mask
+/// accumulate over the frame, and the plan is empty of steps on return.
 void build_plan(const Scene& scene, const RenderOptions& options, Plan& plan,
-                const PlanConfig& config = {});
+                const PlanConfig& config = {}, const SegmentSink& sink = {});
 
 /// The conservative footprint of triangle (a, b, c): every pixel square that meets the
 /// triangle has its centre inside the returned convex polygon (≤ 7 points; empty for a

@@ -5,11 +5,13 @@
 #include "vellum/gl_backend/gl_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -277,8 +279,15 @@ class StateCache {
 struct GlRenderer::Impl {
     std::unique_ptr<gl::Context> context;
     Api api;
-    Object program, vao, vbo;
-    GLint size_location = -1;
+    // A linked program per set of modes seen (gl_shaders.h); a process usually needs one.
+    struct Program {
+        std::uint32_t modes = 0;
+        Object program;
+        GLint size_location = -1;
+    };
+    Object vertex_shader;
+    std::vector<Program> programs;
+    Object vao, vbo;
     int max_samples = 1;
     int max_size = 0;
     std::string description;
@@ -288,8 +297,17 @@ struct GlRenderer::Impl {
     Antialias aa = Antialias::kAnalytic;
     std::vector<Target> targets;  // [0] the output, [d] the layer at depth d
     Object mask_texture, mask_fbo;
-    Object atlas_texture;  // CPU-accumulated masks (gl::AtlasPage), R32F
-    int atlas_width = 0, atlas_height = 0;
+    // CPU-accumulated coverage (gl::AtlasPage), R8: a ring of two, one per chunk in turn.
+    struct AtlasTexture {
+        Object texture;
+        int width = 0, height = 0;
+    };
+    std::array<AtlasTexture, 2> atlas_ring;
+    std::size_t atlas_next = 0;
+    GLuint atlas_current = 0;  // the texture the current chunk's covers read
+    // The frame in progress: layer depth and program, carried from chunk to chunk.
+    int frame_depth = 0;
+    const Program* frame_program = nullptr;
     gl::Plan plan;
     gl::PlanConfig plan_config;
 
@@ -335,28 +353,7 @@ struct GlRenderer::Impl {
             if (std::string_view(mask) == "cpu") plan_config.cpu_mask = true;
         }
 
-        Object vs, fs;
-        auto v = compile(GL_VERTEX_SHADER, gl::kVertexShader, vs);
-        if (!v) return v.error();
-        auto f = compile(GL_FRAGMENT_SHADER, gl::kFragmentShader, fs);
-        if (!f) return f.error();
-        program = Object(&api, Object::Kind::kProgram, api.CreateProgram());
-        api.AttachShader(program.id(), vs.id());
-        api.AttachShader(program.id(), fs.id());
-        api.LinkProgram(program.id());
-        GLint linked = 0;
-        api.GetProgramiv(program.id(), GL_LINK_STATUS, &linked);
-        if (!linked) {
-            char log[2048] = {};
-            api.GetProgramInfoLog(program.id(), sizeof log, nullptr, log);
-            return make_error(ErrorCode::kGl, std::string("program link failed: ") + log);
-        }
-        api.UseProgram(program.id());
-        size_location = api.GetUniformLocation(program.id(), "u_size");
-        api.Uniform1i(api.GetUniformLocation(program.id(), "u_mask"), 0);
-        api.Uniform1i(api.GetUniformLocation(program.id(), "u_layer"), 1);
-        api.Uniform1i(api.GetUniformLocation(program.id(), "u_atlas"), 2);
-
+        // No program yet: each is compiled for the modes of the first frame that needs it.
         GLuint id = 0;
         api.GenVertexArrays(1, &id);
         vao = Object(&api, Object::Kind::kVertexArray, id);
@@ -382,13 +379,52 @@ struct GlRenderer::Impl {
         return Ok{};
     }
 
+    // The program for `modes`, compiled and linked on first use.
+    Result<const Program*> program_for(std::uint32_t modes) {
+        for (const Program& p : programs) {
+            if (p.modes == modes) return &p;
+        }
+        if (vertex_shader.id() == 0) {
+            auto v = compile(GL_VERTEX_SHADER, gl::kVertexShader, vertex_shader);
+            if (!v) return v.error();
+        }
+        Object fs;
+        const std::string source = gl::fragment_shader(modes);
+        auto f = compile(GL_FRAGMENT_SHADER, source.c_str(), fs);
+        if (!f) return f.error();
+        Program p;
+        p.modes = modes;
+        p.program = Object(&api, Object::Kind::kProgram, api.CreateProgram());
+        const GLuint id = p.program.id();
+        api.AttachShader(id, vertex_shader.id());
+        api.AttachShader(id, fs.id());
+        api.LinkProgram(id);
+        GLint linked = 0;
+        api.GetProgramiv(id, GL_LINK_STATUS, &linked);
+        if (!linked) {
+            char log[2048] = {};
+            api.GetProgramInfoLog(id, sizeof log, nullptr, log);
+            return make_error(ErrorCode::kGl, std::string("program link failed: ") + log);
+        }
+        api.UseProgram(id);
+        p.size_location = api.GetUniformLocation(id, "u_size");
+        // Samplers a specialised shader dropped have location −1, which GL ignores.
+        api.Uniform1i(api.GetUniformLocation(id, "u_mask"), 0);
+        api.Uniform1i(api.GetUniformLocation(id, "u_layer"), 1);
+        api.Uniform1i(api.GetUniformLocation(id, "u_atlas"), 2);
+        programs.push_back(std::move(p));
+        return &programs.back();
+    }
+
     int samples_for(Antialias mode) const { return mode == Antialias::kMsaa ? max_samples : 1; }
 
-    void ensure_atlas(int w, int h) {
-        if (w <= atlas_width && h <= atlas_height) return;
-        atlas_width = std::max(w, atlas_width);
-        atlas_height = std::max(h, atlas_height);
-        atlas_texture = make_texture(api, atlas_width, atlas_height, GL_R32F, GL_RED, GL_FLOAT);
+    void ensure_atlas(AtlasTexture& atlas, int w, int h) {
+        if (w <= atlas.width && h <= atlas.height) return;
+        atlas.width = std::max(w, atlas.width);
+        atlas.height = std::max(h, atlas.height);
+        // R8: the planner applied the fill rule and quantised (4× less upload than R32F).
+        atlas.texture =
+            make_texture(api, atlas.width, atlas.height, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
     }
 
     Status ensure_targets(int w, int h, Antialias mode, int layers, bool need_mask) {
@@ -438,14 +474,22 @@ struct GlRenderer::Impl {
         state.invalidate();  // the raw StencilMask call bypassed the cache
     }
 
-    void run_batch(StateCache& state, const Target& target, const gl::Batch& b) {
+    void run_batch(StateCache& state, const gl::Plan& chunk, const Target& target,
+                   const gl::Batch& b) {
         if (b.atlas_page >= 0) {
-            // One upload for the whole segment's CPU masks.
-            const gl::AtlasPage& page = plan.pages[static_cast<std::size_t>(b.atlas_page)];
-            state.texture(2, atlas_texture.id());
-            api.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-            api.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, page.width, page.height, GL_RED, GL_FLOAT,
-                              plan.atlas_data.data() + page.offset);
+            // One upload for the whole segment's CPU masks, into the next texture of the ring
+            // (the previous chunk may still be rasterising from the other).
+            const gl::AtlasPage& page = chunk.pages[static_cast<std::size_t>(b.atlas_page)];
+            AtlasTexture& atlas = atlas_ring[atlas_next];
+            atlas_next = (atlas_next + 1) % atlas_ring.size();
+            ensure_atlas(atlas, page.width, page.height);
+            atlas_current = atlas.texture.id();
+            state.texture(2, atlas_current);
+            // Byte rows: alignment 1, so any page width uploads without padding.
+            api.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            api.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, page.width, page.height, GL_RED,
+                              GL_UNSIGNED_BYTE,
+                              chunk.atlas_buffers[static_cast<std::size_t>(b.atlas_page)].get());
         }
         if (!b.mask_area.empty()) {
             state.texture(0, 0);  // never sample the mask while drawing into it
@@ -478,9 +522,72 @@ struct GlRenderer::Impl {
             state.color_write(true);
             state.blend(Blend::kPremul);
             if (mask_texture.id() != 0) state.texture(0, mask_texture.id());
-            if (atlas_texture.id() != 0) state.texture(2, atlas_texture.id());
+            if (atlas_current != 0) state.texture(2, atlas_current);
             draw(b.cover);
         }
+    }
+
+    // Draws one chunk of a frame's plan into the targets.
+    Status run_chunk(const gl::Plan& chunk, const RenderOptions& options) {
+        const int w = options.width_px;
+        const int h = options.height_px;
+        if (Status s =
+                ensure_targets(w, h, options.antialias, chunk.max_layer_depth, chunk.uses_mask);
+            !s) {
+            return s;
+        }
+        // A program covering every mode so far: a later chunk with a new mode gets the union,
+        // so a frame compiles at most a couple of programs.
+        const std::uint32_t have = frame_program != nullptr ? frame_program->modes : 0u;
+        if ((chunk.modes & ~have) != 0 || frame_program == nullptr) {
+            auto program = program_for(have | chunk.modes);
+            if (!program) return program.error();
+            frame_program = *program;
+        }
+        api.BindVertexArray(vao.id());
+        api.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
+        // A new store each chunk (sizes differ), so the driver never waits for the last one.
+        api.BufferData(GL_ARRAY_BUFFER,
+                       static_cast<GLsizeiptr>(chunk.vertices.size() * sizeof(gl::Vertex)),
+                       chunk.vertices.data(), GL_STREAM_DRAW);
+        api.UseProgram(frame_program->program.id());
+        api.Uniform2f(frame_program->size_location, static_cast<float>(w), static_cast<float>(h));
+        api.Viewport(0, 0, w, h);
+        api.Disable(GL_DEPTH_TEST);
+        api.Disable(GL_CULL_FACE);
+        api.Disable(GL_SCISSOR_TEST);
+
+        StateCache state(api);
+        for (const gl::Step& step : chunk.steps) {
+            switch (step.kind) {
+                case gl::Step::Kind::kBatch:
+                    run_batch(state, chunk, targets[static_cast<std::size_t>(frame_depth)],
+                              step.batch);
+                    break;
+                case gl::Step::Kind::kPushLayer:
+                    ++frame_depth;
+                    clear_target(state, targets[static_cast<std::size_t>(frame_depth)],
+                                 PremulColor{});
+                    break;
+                case gl::Step::Kind::kPopLayer: {
+                    const Target& layer = targets[static_cast<std::size_t>(frame_depth)];
+                    layer.resolve(api, w, h);
+                    state.invalidate();  // resolve rebinds framebuffers
+                    --frame_depth;
+                    state.framebuffer(targets[static_cast<std::size_t>(frame_depth)].fbo.id());
+                    state.stencil(StencilUse::kOff);
+                    state.color_write(true);
+                    state.blend(Blend::kPremul);
+                    state.texture(1, layer.texture.id());
+                    draw(step.composite);
+                    state.texture(1, 0);  // the layer is drawn into again later
+                    break;
+                }
+            }
+        }
+        // Hands the binned chunk to llvmpipe's rasteriser threads without waiting for them.
+        api.Flush();
+        return Ok{};
     }
 
     Result<Pixmap> render(const Scene& scene, const RenderOptions& options) {
@@ -496,55 +603,20 @@ struct GlRenderer::Impl {
                                   " px; use render_to_png, which tiles");
         }
         if (Status s = context->make_current(); !s) return s.error();
-        gl::build_plan(scene, options, plan, plan_config);
-        if (Status s =
-                ensure_targets(w, h, options.antialias, plan.max_layer_depth, plan.uses_mask);
-            !s) {
-            return s.error();
-        }
-        if (plan.atlas_width > 0) ensure_atlas(plan.atlas_width, plan.atlas_height);
-
-        // One upload per frame.
-        api.BindVertexArray(vao.id());
-        api.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
-        api.BufferData(GL_ARRAY_BUFFER,
-                       static_cast<GLsizeiptr>(plan.vertices.size() * sizeof(gl::Vertex)),
-                       plan.vertices.data(), GL_STREAM_DRAW);
-        api.UseProgram(program.id());
-        api.Uniform2f(size_location, static_cast<float>(w), static_cast<float>(h));
-        api.Viewport(0, 0, w, h);
-        api.Disable(GL_DEPTH_TEST);
-        api.Disable(GL_CULL_FACE);
-        api.Disable(GL_SCISSOR_TEST);
-
-        StateCache state(api);
-        clear_target(state, targets[0], options.background.premultiplied());
-        int depth = 0;
-        for (const gl::Step& step : plan.steps) {
-            switch (step.kind) {
-                case gl::Step::Kind::kBatch:
-                    run_batch(state, targets[static_cast<std::size_t>(depth)], step.batch);
-                    break;
-                case gl::Step::Kind::kPushLayer:
-                    ++depth;
-                    clear_target(state, targets[static_cast<std::size_t>(depth)], PremulColor{});
-                    break;
-                case gl::Step::Kind::kPopLayer: {
-                    const Target& layer = targets[static_cast<std::size_t>(depth)];
-                    layer.resolve(api, w, h);
-                    state.invalidate();  // resolve rebinds framebuffers
-                    --depth;
-                    state.framebuffer(targets[static_cast<std::size_t>(depth)].fbo.id());
-                    state.stencil(StencilUse::kOff);
-                    state.color_write(true);
-                    state.blend(Blend::kPremul);
-                    state.texture(1, layer.texture.id());
-                    draw(step.composite);
-                    state.texture(1, 0);  // the layer is drawn into again later
-                    break;
-                }
-            }
-        }
+        // Targets for the frame's size (layers and the mask are added as chunks need them).
+        if (Status s = ensure_targets(w, h, options.antialias, 0, false); !s) return s.error();
+        StateCache clear_state(api);
+        clear_target(clear_state, targets[0], options.background.premultiplied());
+        frame_depth = 0;
+        frame_program = nullptr;
+        // The plan arrives in chunks (gl_plan.h, SegmentSink): each is drawn and flushed at
+        // once, so llvmpipe's threads rasterise it while the planner works on the next.
+        Status failure = Ok{};
+        const gl::SegmentSink sink = [&](gl::Plan& chunk) {
+            if (failure) failure = run_chunk(chunk, options);
+        };
+        gl::build_plan(scene, options, plan, plan_config, sink);
+        if (!failure) return failure.error();
         const Target& out = targets[0];
         out.resolve(api, w, h);
         api.BindFramebuffer(GL_READ_FRAMEBUFFER, out.read_fbo());
@@ -569,8 +641,9 @@ GlRenderer::~GlRenderer() {
         impl_->targets.clear();
         impl_->mask_texture.reset();
         impl_->mask_fbo.reset();
-        impl_->atlas_texture.reset();
-        impl_->program.reset();
+        for (auto& atlas : impl_->atlas_ring) atlas.texture.reset();
+        impl_->programs.clear();
+        impl_->vertex_shader.reset();
         impl_->vao.reset();
         impl_->vbo.reset();
     }
@@ -605,8 +678,35 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
     const int band_h = std::max(1, std::min({h, limit, std::max(16, rows_in_budget)}));
     PngStreamWriter writer;
     if (Status s = writer.open(path, w, h); !s) return s;
-    for (int y0 = 0; y0 < h; y0 += band_h) {
-        const int bh = std::min(band_h, h - y0);
+    // Deflate costs about as much as rendering a frame, and runs on one core. When one tile
+    // spans the width, render in at least four bands and encode each on a worker thread while
+    // the next renders (the planner skips paths outside a band before flattening them).
+    constexpr int kMinPipelineRows = 256;
+    const bool pipelined = tile_w == w && h >= 2 * kMinPipelineRows;
+    const int rows = pipelined ? std::min(band_h, std::max(kMinPipelineRows, (h + 3) / 4)) : band_h;
+    std::thread encoder;
+    Status encoded = Ok{};
+    Pixmap encoding;
+    const auto join_encoder = [&] {
+        if (encoder.joinable()) encoder.join();
+    };
+    for (int y0 = 0; y0 < h; y0 += rows) {
+        const int bh = std::min(rows, h - y0);
+        if (tile_w == w) {
+            // One tile spans the band: stream its pixmap as is (no band to allocate, zero and
+            // copy into).
+            RenderOptions tile = options;
+            tile.height_px = bh;
+            tile.view = Transform::translate(0, -y0) * options.view;
+            auto pixels = render(scene, tile);
+            join_encoder();
+            if (!pixels) return pixels.error();
+            if (!encoded) return encoded;
+            encoding = std::move(*pixels);
+            // The writer is used by one thread at a time: this one joins before touching it.
+            encoder = std::thread([&] { encoded = writer.write_rows(encoding); });
+            continue;
+        }
         Pixmap band(w, bh);
         for (int x0 = 0; x0 < w; x0 += tile_w) {
             const int tw = std::min(tile_w, w - x0);
@@ -624,6 +724,8 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
         }
         if (Status s = writer.write_rows(band); !s) return s;
     }
+    join_encoder();
+    if (!encoded) return encoded;
     return writer.finish();
 }
 

@@ -1,7 +1,18 @@
 #pragma once
 
-// The renderer's one program. Every pass uses it, switched per primitive by the flat `mode`
-// attribute (gl_plan.h's Mode), so no program changes happen inside a frame.
+// The renderer's programs: one vertex shader, and a fragment shader generated for the set of
+// modes (gl_plan.h's Mode) a frame uses, switched per primitive by the flat `mode` attribute, so
+// no program changes happen inside a frame. Specialising is for llvmpipe, which appeared to pay
+// per fragment for the untaken modes' code (a cubics2k frame fell from 413 to 177 ms with this
+// and gl_plan.cpp's span-limited accumulation together, render_bench), and so that start-up
+// compiles no mode a frame does not use.
+
+#include <bit>
+#include <cstdint>
+#include <iterator>
+#include <string>
+
+#include "gl_plan.h"
 
 namespace vellum::gl {
 
@@ -30,7 +41,7 @@ void main() {
 }
 )glsl";
 
-inline constexpr const char* kFragmentShader = R"glsl(#version 330 core
+inline constexpr const char* kFragmentPrelude = R"glsl(#version 330 core
 flat in vec2 v_ta;
 flat in vec2 v_tb;
 flat in vec2 v_tc;
@@ -38,7 +49,7 @@ flat in vec4 v_color;
 flat in int v_mode;
 uniform sampler2D u_mask;   // unit 0: accumulated signed area (R32F)
 uniform sampler2D u_layer;  // unit 1: a finished layer (premultiplied RGBA8)
-uniform sampler2D u_atlas;  // unit 2: CPU-accumulated windings, at pixel + v_ta
+uniform sampler2D u_atlas;  // unit 2: CPU-accumulated coverage (R8), at pixel + v_ta
 layout(location = 0) out vec4 o_color;
 
 // Antiderivative of h(u) = clamp(1 - u, 0, 1): the share of a unit-wide pixel row lying to the
@@ -96,30 +107,51 @@ float even_odd(float w) {
     return clamp(1.0 - abs(1.0 - mod(abs(w), 2.0)), 0.0, 1.0);
 }
 
-void main() {
-    vec2 px = floor(gl_FragCoord.xy);
-    ivec2 ip = ivec2(px);
-    // Most frequent modes first.
-    if (v_mode == 7) {          // nonzero cover from the atlas
-        o_color = covered(min(abs(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r), 1.0));
-    } else if (v_mode == 2) {   // a triangle drawn straight
-        o_color = covered(min(abs(triangle_area(px)), 1.0));
-    } else if (v_mode == 8) {   // even-odd cover from the atlas
-        o_color = covered(even_odd(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r));
-    } else if (v_mode == 0) {   // nonzero cover
-        o_color = covered(min(abs(texelFetch(u_mask, ip, 0).r), 1.0));
-    } else if (v_mode == 1) {   // even-odd cover: triangle wave
-        o_color = covered(even_odd(texelFetch(u_mask, ip, 0).r));
-    } else if (v_mode == 3) {   // solid (stencil cover)
-        o_color = v_color;
-    } else if (v_mode == 4) {   // layer composite
-        o_color = texelFetch(u_layer, ip, 0) * v_color.a;
-    } else if (v_mode == 5) {   // mask accumulation
-        o_color = vec4(triangle_area(px), 0.0, 0.0, 0.0);
-    } else {                    // mask clear (6)
-        o_color = vec4(0.0);
-    }
-}
 )glsl";
+
+/// The statement computing o_color for each Mode, by its value.
+inline constexpr const char* kModeBodies[] = {
+    // kCoverNonZero
+    "o_color = covered(min(abs(texelFetch(u_mask, ip, 0).r), 1.0));",
+    // kCoverEvenOdd: triangle wave
+    "o_color = covered(even_odd(texelFetch(u_mask, ip, 0).r));",
+    // kDirectTriangle
+    "o_color = covered(min(abs(triangle_area(px)), 1.0));",
+    // kSolid (stencil cover)
+    "o_color = v_color;",
+    // kComposite
+    "o_color = texelFetch(u_layer, ip, 0) * v_color.a;",
+    // kMaskArea
+    "o_color = vec4(triangle_area(px), 0.0, 0.0, 0.0);",
+    // kMaskClear
+    "o_color = vec4(0.0);",
+    // kAtlasCoverage: the fill rule is already applied
+    "o_color = covered(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r);",
+};
+inline constexpr int kModeCount = static_cast<int>(std::size(kModeBodies));
+
+/// The fragment shader for the modes in bit set `modes` (bit k: Mode k). A single mode is
+/// written without any branch; otherwise a chain over the present modes, the most frequent
+/// first. An empty set gives a shader writing zero.
+inline std::string fragment_shader(std::uint32_t modes) {
+    std::string src = kFragmentPrelude;
+    src += "void main() {\n    vec2 px = floor(gl_FragCoord.xy);\n    ivec2 ip = ivec2(px);\n";
+    if (std::popcount(modes) <= 1) {
+        const int k = modes == 0 ? static_cast<int>(Mode::kMaskClear) : std::countr_zero(modes);
+        src += std::string("    ") + kModeBodies[k] + "\n}\n";
+        return src;
+    }
+    // Most frequent first: atlas covers, direct triangles, then the rest by value.
+    constexpr int kOrder[] = {7, 2, 0, 1, 3, 4, 5, 6};
+    bool first = true;
+    for (int k : kOrder) {
+        if ((modes & (1u << k)) == 0) continue;
+        src += first ? "    if (v_mode == " : "    else if (v_mode == ";
+        src += std::to_string(k) + ") { " + kModeBodies[k] + " }\n";
+        first = false;
+    }
+    src += "    else { o_color = vec4(0.0); }\n}\n";
+    return src;
+}
 
 }  // namespace vellum::gl

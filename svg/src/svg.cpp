@@ -25,6 +25,7 @@
 #include "css.h"
 #include "number_parser.h"
 #include "style.h"
+#include "text.h"
 #include "vellum/svg/path_data.h"
 #include "vellum/vector/dash.h"
 #include "vellum/vector/path_builder.h"
@@ -283,6 +284,8 @@ struct ComputedStyle {
     bool display_none = false;
     // Only read on viewports (nested svg, symbol); their default is hidden.
     bool overflow_visible = false;
+    // font-family, font-weight, text-anchor, ... (text.h); inherited.
+    detail::TextStyle text;
 };
 
 std::optional<float> parse_opacity(std::string_view text) {
@@ -813,6 +816,8 @@ class Builder {
             } else {
                 invalid();
             }
+        } else if (detail::is_text_property(name)) {
+            if (!detail::apply_text_property(name, value, parent.text, style.text)) invalid();
         } else if (name == "clip-path" || name == "mask" || name == "filter" ||
                    name == "marker-start" || name == "marker-mid" || name == "marker-end" ||
                    name == "marker") {
@@ -910,7 +915,9 @@ class Builder {
                 style_attr = attribute(n, "style");
                 continue;
             }
-            if (!is_property(name)) continue;
+            // font-kerning is a CSS property with no presentation attribute (resvg's
+            // text/font-kerning/as-property): only style declarations set it.
+            if (!is_property(name) || name == "font-kerning") continue;
             std::unique_ptr<xmlChar, XmlCharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
             apply(n, name, v ? reinterpret_cast<const char*>(v.get()) : "", parent, style);
         }
@@ -953,7 +960,8 @@ class Builder {
             "overflow",
         };
         return std::find(std::begin(kProperties), std::end(kProperties), name) !=
-               std::end(kProperties);
+                   std::end(kProperties) ||
+               detail::is_text_property(name);
     }
 
     // ------------------------------------------------------------------ geometry attributes
@@ -1147,6 +1155,10 @@ class Builder {
             build_use(n, style, transform, out);
             return;
         }
+        if (name == "text") {
+            build_text(n, style, transform, out);
+            return;
+        }
         build_shape(n, name, style, transform, out);
     }
 
@@ -1208,6 +1220,61 @@ class Builder {
         g.opacity = style.opacity;
         g.children.push_back(Node{std::move(*shape)});
         out.push_back(Node{std::move(g)});
+    }
+
+    // <text> (issue #5): text.cpp lays it out; each run becomes a Shape styled like any
+    // other shape, in a group carrying the element's transform and opacity.
+    [[gnu::noinline]] void build_text(const xmlNode* n, const ComputedStyle& style,
+                                      const Transform& transform, std::vector<Node>& out) {
+        if (options_.fonts == nullptr) {
+            warn(n, "", "text is not rendered: no font database was given");
+            return;
+        }
+        struct Host final : detail::TextHost {
+            Builder& b;
+            std::vector<ComputedStyle> styles;
+            Host(Builder& builder, const ComputedStyle& root) : b(builder), styles{root} {}
+            std::optional<std::size_t> child_style(const xmlNode* c, std::size_t parent) override {
+                if (!conditions_pass(c)) return std::nullopt;
+                ComputedStyle s;
+                const ComputedStyle parent_style = styles[parent];
+                b.compute_style(c, parent_style, s);
+                if (s.display_none) return std::nullopt;
+                styles.push_back(std::move(s));
+                return styles.size() - 1;
+            }
+            detail::ResolvedTextStyle resolved(std::size_t i) override {
+                detail::ResolvedTextStyle r = detail::resolve_text_style(
+                    styles[i].text, styles[i].font_size, length_context(i));
+                r.visible = styles[i].visible;
+                return r;
+            }
+            LengthContext length_context(std::size_t i) override {
+                LengthContext c = b.context_;
+                c.font_size = styles[i].font_size;
+                return c;
+            }
+            void warn(const xmlNode* e, std::string_view attr, std::string message) override {
+                b.warn(e, attr, std::move(message));
+            }
+        } host(*this, style);
+        std::vector<detail::TextRun> runs =
+            detail::layout_text_element(n, 0, host, *options_.fonts);
+        Group g;
+        g.transform = transform;
+        g.opacity = style.opacity;
+        const double saved_font_size = context_.font_size;
+        for (detail::TextRun& run : runs) {
+            const ComputedStyle& s = host.styles[run.style];
+            context_.font_size = s.font_size;  // For em stroke widths and dashes.
+            std::optional<Shape> shape = make_shape(std::move(run.path), s, true);
+            if (!shape) continue;
+            // A tspan's own opacity (SVG 2) is ignored, as resvg's text/tspan/with-opacity
+            // reference shows; the text element's opacity is on the group.
+            g.children.push_back(Node{std::move(*shape)});
+        }
+        context_.font_size = saved_font_size;
+        if (!g.children.empty()) out.push_back(Node{std::move(g)});
     }
 
     // A viewport (nested svg, or a symbol or svg instanced by use): `content` holds the

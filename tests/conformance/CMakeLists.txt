@@ -38,3 +38,8 @@ vellum_conformance_test(conformance_structure_cairo SET structure BACKEND cairo 
 # of writing: the four SVG 2 choices above, no-size's quarter-pixel grid, and
 # control-points-clamping-1 (0.53 % against the 0.5 % rule).
 vellum_conformance_test(conformance_geom_gl SET geom BACKEND gl MIN_MATCHES 190)
+
+# 68 tests; reached 58 with text as glyph outlines (issue #5, the svgtext helper). The rest:
+# clipPath with text (4) and gradients on text (2) need #4/#6; an SVG in <image> (1); and the
+# root-element em/ex and named font-size keywords (3), where resvg's sizes differ from ours.
+vellum_conformance_test(conformance_text_cairo SET text BACKEND cairo MIN_MATCHES 56)

@@ -1,7 +1,9 @@
 // The planner's CPU half: conservative footprints and batching (no GL context needed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 #include "gl_plan.h"
@@ -300,6 +302,111 @@ TEST(BuildPlan, LongChordStarGoesThroughTheCpuMask) {
     Plan plan;
     build_plan(canvas.finish(), options_for(Antialias::kAnalytic), plan);
     EXPECT_EQ(plan.pages.size(), 1u);
+}
+
+TEST(AccumulateCoverageU8, IsTheFloatWindingWithTheRuleAppliedAndRounded) {
+    // The obviously-correct twin: accumulate_coverage's float windings with the shader's old
+    // rules applied, then rounded to bytes. ±1 allows the two sums to straddle a rounding
+    // boundary (they add the same deltas, but the float output rounds the double sum first).
+    FlatPath f;
+    for (int i = 0; i < 40; ++i) {
+        const double a = 2.0 * 3.14159265358979 * i * 0.4137;
+        f.points.push_back({static_cast<float>(30.3 + 28 * std::cos(a)),
+                            static_cast<float>(31.7 + 27 * std::sin(a))});
+        f.bounds = f.bounds.joined(f.points.back());
+    }
+    f.contours.push_back(Contour{0, 40, true});
+    for (const FillRule rule : {FillRule::kNonZero, FillRule::kEvenOdd}) {
+        std::vector<float> w(64 * 64);
+        std::vector<double> scratch;
+        accumulate_coverage(f, 0, 0, 64, 64, scratch, w.data(), 64);
+        CoverageScratch s;
+        std::vector<std::uint8_t> bytes(64 * 64, 0xAB);  // poison: every byte must be written
+        std::vector<std::pair<int, int>> spans;
+        accumulate_coverage_u8(f, rule, 0, 0, 64, 64, s, bytes.data(), 64, &spans);
+        ASSERT_EQ(spans.size(), 64u);
+        int nonzero = 0;
+        for (int y = 0; y < 64; ++y) {
+            for (int x = 0; x < 64; ++x) {
+                const auto i = static_cast<std::size_t>(y * 64 + x);
+                double c = std::fabs(static_cast<double>(w[i]));
+                if (rule == FillRule::kEvenOdd) c = 1.0 - std::fabs(1.0 - std::fmod(c, 2.0));
+                const double expected = std::round(std::clamp(c, 0.0, 1.0) * 255.0);
+                EXPECT_NEAR(static_cast<double>(bytes[i]), expected, 1.0) << x << "," << y;
+                const auto [first, last] = spans[static_cast<std::size_t>(y)];
+                if (bytes[i] != 0) {
+                    ++nonzero;
+                    EXPECT_GE(x, first);
+                    EXPECT_LT(x, last);
+                }
+            }
+        }
+        EXPECT_GT(nonzero, 1000);
+        // The scratch contract: deltas are left all zero for the next path.
+        for (double d : s.deltas) ASSERT_EQ(d, 0.0);
+        for (double d : scratch) ASSERT_EQ(d, 0.0);
+    }
+}
+
+TEST(AccumulateCoverageU8, APathOffTheRightSideFillsToTheEdge) {
+    // The rectangle is clipped at x = 6 while the square runs to x = 10: the winding never
+    // returns to zero inside the rectangle, so the tail columns must read as covered.
+    const FlatPath f = flat_polygon({{2, 1}, {10, 1}, {10, 3}, {2, 3}});
+    CoverageScratch s;
+    std::vector<std::uint8_t> bytes(6 * 4, 0xAB);
+    accumulate_coverage_u8(f, FillRule::kNonZero, 0, 0, 6, 4, s, bytes.data(), 6);
+    EXPECT_EQ(bytes[1 * 6 + 1], 0);
+    EXPECT_EQ(bytes[1 * 6 + 2], 255);
+    EXPECT_EQ(bytes[1 * 6 + 5], 255);
+    EXPECT_EQ(bytes[3 * 6 + 5], 0);
+}
+
+// Many ellipses through the CPU atlas: enough vertices for several sink chunks.
+Scene many_ellipses(int count) {
+    Canvas canvas(256, 256);
+    for (int i = 0; i < count; ++i) {
+        const auto f = static_cast<float>(i % 50) * 4.0f;
+        canvas.fill(*PathBuilder().add_ellipse({30 + f, 40 + f}, {25, 35}).finish(), SolidPaint{});
+    }
+    return canvas.finish();
+}
+
+TEST(BuildPlan, ASinkGetsTheSameFrameInBoundedChunks) {
+    const Scene scene = many_ellipses(1400);
+    PlanConfig config;
+    config.cpu_mask = true;
+    Plan whole;
+    build_plan(scene, options_for(Antialias::kAnalytic), whole, config);
+    Plan chunked;
+    std::size_t vertices = 0;
+    int chunks = 0;
+    build_plan(scene, options_for(Antialias::kAnalytic), chunked, config, [&](Plan& chunk) {
+        ++chunks;
+        vertices += chunk.vertices.size();
+        // A chunk ends soon after the vertex bound (one path's covers may overshoot it).
+        EXPECT_LT(chunk.vertices.size(), kSinkSegmentVertices + 4096);
+        for (const AtlasPage& page : chunk.pages) EXPECT_LE(page.height, kSinkAtlasRows);
+        EXPECT_NE(chunk.modes & (1u << static_cast<unsigned>(Mode::kAtlasCoverage)), 0u);
+    });
+    EXPECT_GT(chunks, 1);
+    // The same covers: banding does not depend on where chunks end.
+    EXPECT_EQ(vertices, whole.vertices.size());
+    EXPECT_TRUE(chunked.steps.empty());
+}
+
+TEST(BuildPlan, ShapesOutsideTheTargetAreSkippedButNearStrokesAreNot) {
+    Canvas canvas(256, 256);
+    canvas.fill(rect_path(300, 10, 20, 20), SolidPaint{});  // wholly right of the target
+    StrokeStyle style;
+    style.width = 8;
+    // The line lies 2 px above the target; its 8 px stroke reaches 2 px into it.
+    canvas.stroke(*PathBuilder().move_to({10, -2}).line_to({100, -2}).finish(), SolidPaint{},
+                  style);
+    Plan plan;
+    build_plan(canvas.finish(), options_for(Antialias::kMsaa), plan);
+    // Only the stroke: its fan (≥ 1 triangle) plus one cover quad.
+    ASSERT_EQ(batch_count(plan), 1);
+    EXPECT_EQ(plan.steps[0].batch.cover_stencil.count, 6u);
 }
 
 }  // namespace

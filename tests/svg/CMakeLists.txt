@@ -3,5 +3,6 @@ vellum_test(svg_tests
         path_data_test.cpp
         structure_test.cpp
         svg_test.cpp
+        text_test.cpp
     DEPS vellum::svg_internal
     LABEL svg)

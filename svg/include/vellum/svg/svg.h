@@ -10,6 +10,10 @@
 
 namespace vellum {
 
+namespace text {
+class FontDatabase;
+}
+
 /// A position in a document, 1-based. 0 means unknown.
 struct SourcePos {
     int line = 0;
@@ -26,6 +30,10 @@ struct Diagnostic {
 struct SvgOptions {
     /// The name used in messages ("FILE:LINE:COL: ..."). Default: "<stdin>".
     std::string filename = "<stdin>";
+    /// The fonts <text> is laid out with (matched, shaped and outlined through it; it is not
+    /// thread-safe, so one document at a time). Not owned: it must outlive the parse. When
+    /// null, text elements are skipped with a diagnostic. Default: nullptr.
+    text::FontDatabase* fonts = nullptr;
 };
 
 /// A parsed document: the scene and what could not be rendered.
