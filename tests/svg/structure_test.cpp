@@ -319,8 +319,9 @@ TEST(SvgCss, SpecificityOrderAndTheCascade) {
 }
 
 TEST(SvgCss, EveryClassOfAnElementIsLookedUp) {
-    SvgDocument d = parse_ok(doc("<style>.b { fill: lime } * { stroke: blue }</style>"
-                                 "<rect class=' a  b ' width='1' height='1'/>"));
+    SvgDocument d =
+        parse_ok(doc("<style>.b { fill: lime } * { stroke: blue }</style>"
+                     "<rect class=' a  b ' width='1' height='1'/>"));
     ASSERT_EQ(shapes(d).size(), 1u);
     EXPECT_NEAR(fill_of(shapes(d)[0]).g, 1.0f, kColorEps);
     EXPECT_TRUE(shapes(d)[0].shape->stroke.has_value());  // The universal rule.
