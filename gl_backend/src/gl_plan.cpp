@@ -358,6 +358,39 @@ struct Builder {
                                     flat.points[c.begin + 2]};
     }
 
+    // A single contour that turns one way only and goes round once (x and y each change
+    // direction at most twice, which rules out star polygons whose turns share a sign): its
+    // fan from the first point tiles it exactly, so either fill rule gives winding 1 inside.
+    bool is_convex() const {
+        if (flat.contours.size() != 1) return false;
+        const Contour& c = flat.contours[0];
+        const std::uint32_t n = c.end - c.begin;
+        if (n < 3) return false;
+        int sign = 0, x_flips = 0, y_flips = 0;
+        float last_dx = 0.0f, last_dy = 0.0f;
+        for (std::uint32_t k = 0; k < n; ++k) {
+            const Point a = flat.points[c.begin + k];
+            const Point b = flat.points[c.begin + (k + 1) % n];
+            const Point d = flat.points[c.begin + (k + 2) % n];
+            const float turn = cross(b - a, d - b);
+            if (turn != 0.0f) {
+                const int s = turn > 0.0f ? 1 : -1;
+                if (sign != 0 && s != sign) return false;
+                sign = s;
+            }
+            const float dx = b.x - a.x, dy = b.y - a.y;
+            if (dx != 0.0f) {
+                if (last_dx != 0.0f && (dx > 0.0f) != (last_dx > 0.0f)) ++x_flips;
+                last_dx = dx;
+            }
+            if (dy != 0.0f) {
+                if (last_dy != 0.0f && (dy > 0.0f) != (last_dy > 0.0f)) ++y_flips;
+                last_dy = dy;
+            }
+        }
+        return sign != 0 && x_flips <= 2 && y_flips <= 2;
+    }
+
     void add_flat(FillRule rule, const PremulColor& color) {
         if (color.a <= 0.0f) return;
         if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
@@ -454,6 +487,21 @@ struct Builder {
             quad(b.cover, rect,
                  rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd, color);
             grid.mark(rect, index, true);
+            return;
+        }
+        if (is_convex()) {
+            // Convex paths skip the stencil (issue #3): each sample lies in exactly one fan
+            // triangle, so the fan draws straight, after whatever it overlaps in the batch.
+            const int index = std::max(1, any);
+            const Contour& c = flat.contours[0];
+            std::vector<Vertex>& cover = batch(index).cover;
+            const Point p0 = flat.points[c.begin];
+            for (std::uint32_t i = c.begin + 1; i + 1 < c.end; ++i) {
+                for (Point v : {p0, flat.points[i], flat.points[i + 1]}) {
+                    cover.push_back(vertex(v, Mode::kSolid, color));
+                }
+            }
+            grid.mark(rect, index, false);
             return;
         }
         // Stencil modes: members of a batch never overlap, so their stencil writes and covers

@@ -124,14 +124,59 @@ TEST(BuildPlan, DisjointPathsShareOneBatch) {
     EXPECT_TRUE(plan.uses_mask);
 }
 
+// An L shape: concave, so the stencil modes must stencil it.
+Path l_path(float x, float y, float size) {
+    return *PathBuilder()
+                .move_to({x, y})
+                .line_to({x + size, y})
+                .line_to({x + size, y + size / 2})
+                .line_to({x + size / 2, y + size / 2})
+                .line_to({x + size / 2, y + size})
+                .line_to({x, y + size})
+                .close()
+                .finish();
+}
+
 TEST(BuildPlan, OverlappingPathsGoToLaterBatches) {
     Canvas canvas(256, 256);
-    canvas.fill(rect_path(10, 10, 100, 100), SolidPaint{});
-    canvas.fill(rect_path(50, 50, 100, 100), SolidPaint{});
-    canvas.fill(rect_path(200, 200, 20, 20), SolidPaint{});  // joins batch 1
+    canvas.fill(l_path(10, 10, 100), SolidPaint{});
+    canvas.fill(l_path(50, 50, 100), SolidPaint{});
+    canvas.fill(l_path(200, 200, 20), SolidPaint{});  // joins batch 1
     Plan plan;
     build_plan(canvas.finish(), options_for(Antialias::kMsaa), plan);
     EXPECT_EQ(batch_count(plan), 2);
+}
+
+TEST(BuildPlan, ConvexPathsSkipTheStencilInStencilModes) {
+    for (Antialias aa : {Antialias::kMsaa, Antialias::kNone}) {
+        Canvas canvas(256, 256);
+        canvas.fill(rect_path(10, 10, 100, 100), SolidPaint{});
+        canvas.fill(*PathBuilder().add_ellipse({120, 120}, {60, 40}).finish(), SolidPaint{},
+                    FillRule::kEvenOdd);
+        Plan plan;
+        build_plan(canvas.finish(), options_for(aa), plan);
+        // Overlapping, yet one batch: neither writes the stencil.
+        ASSERT_EQ(batch_count(plan), 1);
+        const Batch& b = plan.steps[0].batch;
+        EXPECT_EQ(b.stencil[0].count + b.stencil[1].count, 0u);
+        EXPECT_EQ(b.cover_stencil.count, 0u);
+        EXPECT_GT(b.cover.count, 0u);
+
+        // A pentagram turns one way at every vertex but goes round twice: it must stencil.
+        Canvas star(256, 256);
+        PathBuilder pb;
+        for (int k = 0; k < 5; ++k) {
+            const double a = -1.5707963 + 2.0 * 3.14159265 * 2.0 * k / 5.0;
+            const Point p{static_cast<float>(128 + 100 * std::cos(a)),
+                          static_cast<float>(128 + 100 * std::sin(a))};
+            k == 0 ? pb.move_to(p) : pb.line_to(p);
+        }
+        star.fill(*pb.close().finish(), SolidPaint{}, FillRule::kEvenOdd);
+        Plan star_plan;
+        build_plan(star.finish(), options_for(aa), star_plan);
+        ASSERT_EQ(batch_count(star_plan), 1);
+        EXPECT_GT(star_plan.steps[0].batch.stencil[1].count, 0u);
+    }
 }
 
 TEST(BuildPlan, CpuMasksLiveInTheAtlasAndNeedNoBatches) {
@@ -404,9 +449,11 @@ TEST(BuildPlan, ShapesOutsideTheTargetAreSkippedButNearStrokesAreNot) {
                   style);
     Plan plan;
     build_plan(canvas.finish(), options_for(Antialias::kMsaa), plan);
-    // Only the stroke: its fan (≥ 1 triangle) plus one cover quad.
+    // Only the stroke: a convex rectangle, so two fan triangles drawn straight and no
+    // stencil (the skipped square would add two more).
     ASSERT_EQ(batch_count(plan), 1);
-    EXPECT_EQ(plan.steps[0].batch.cover_stencil.count, 6u);
+    const Batch& b = plan.steps[0].batch;
+    EXPECT_EQ(b.cover.count + b.cover_stencil.count, 6u);
 }
 
 }  // namespace
