@@ -517,8 +517,10 @@ struct Builder {
     }
 
     static PremulColor paint_color(const Paint& paint, float opacity) {
-        const auto& solid = std::get<SolidPaint>(paint);
-        return solid.color.with_opacity(opacity).premultiplied();
+        // TODO(#4): gradients and patterns in the cover shader; until then they draw nothing.
+        const auto* solid = std::get_if<SolidPaint>(&paint);
+        if (solid == nullptr) return PremulColor{};
+        return solid->color.with_opacity(opacity).premultiplied();
     }
 
     // Whether the path's control bounds grown by `margin` user units can reach the target:

@@ -1,10 +1,19 @@
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <variant>
+#include <vector>
 
 #include "vellum/fill/color.h"
+#include "vellum/image/pixmap.h"
+#include "vellum/vector/point.h"
+#include "vellum/vector/rect.h"
+#include "vellum/vector/transform.h"
 
 namespace vellum {
+
+struct Group;  // scene/scene.h: the content of a ScenePattern.
 
 /// A single colour everywhere.
 struct SolidPaint {
@@ -13,8 +22,131 @@ struct SolidPaint {
     friend bool operator==(const SolidPaint&, const SolidPaint&) = default;
 };
 
-/// What fills a shape or a stroke. Gradients, patterns and hatches join this variant as they
-/// land (issue #4).
-using Paint = std::variant<SolidPaint>;
+/// How a gradient continues past its ends (SVG spreadMethod, Cairo extend).
+enum class Spread : std::uint8_t {
+    kPad,      ///< The end colours continue. Default.
+    kRepeat,   ///< The ramp starts again: t ↦ t − ⌊t⌋.
+    kReflect,  ///< The ramp runs back and forth: t ↦ 1 − |t mod 2 − 1|.
+};
+
+/// Which coordinates a paint's geometry is given in.
+enum class PaintUnits : std::uint8_t {
+    /// The user space of the shape it paints (SVG userSpaceOnUse). Default.
+    kUserSpace,
+    /// Fractions of the painted shape's bounding box: (0, 0) is its top-left corner and (1, 1)
+    /// its bottom-right (SVG objectBoundingBox). Resolved by resolve_paint_units() (scene/);
+    /// a box of zero width or height makes the paint draw nothing, as SVG says.
+    kObjectBoundingBox,
+};
+
+/// One colour stop of a gradient ramp.
+struct ColorStop {
+    /// Position on the ramp, [0, 1] after normalize_stops(). Default: 0.
+    float offset = 0.0f;
+    /// Straight colour. Default: opaque black.
+    Color color;
+    friend bool operator==(const ColorStop&, const ColorStop&) = default;
+};
+
+/// What every gradient has: the ramp and how it maps to the plane.
+struct GradientCommon {
+    /// In document order. Renderers use normalize_stops() of these (fill/gradient.h): offsets
+    /// clamped to [0, 1] and made non-decreasing, as SVG says. Colours are interpolated
+    /// premultiplied. No stops: the paint draws nothing; one stop: its colour everywhere.
+    std::vector<ColorStop> stops;
+    /// Default: kPad.
+    Spread spread = Spread::kPad;
+    /// Maps the gradient's own coordinates (after `units`) to the painted shape's user space
+    /// (SVG gradientTransform). A singular transform makes the paint draw nothing.
+    /// Default: identity.
+    Transform transform;
+    /// Default: kUserSpace.
+    PaintUnits units = PaintUnits::kUserSpace;
+};
+
+/// t = the projection of p onto the line start → end, 0 at start, 1 at end. start == end
+/// paints the last stop's colour (the SVG rule for a zero-length vector).
+struct LinearGradient {
+    GradientCommon common;
+    Point start;  ///< Default: (0, 0).
+    Point end;    ///< Default: (1, 0).
+};
+
+/// The two-point conical gradient of SVG 2 and Canvas: circles interpolated from the focal
+/// circle (focal, focal_radius) at t = 0 to the end circle (center, radius) at t = 1; a pixel
+/// takes the largest t ≥ 0 whose circle has non-negative radius and passes through it. SVG 2:
+/// a focal point on or outside the end circle is kept where it is (the cone case), not moved
+/// inside as SVG 1.1 did; pixels no circle reaches draw nothing.
+struct RadialGradient {
+    GradientCommon common;
+    Point center;               ///< End circle centre. Default: (0.5, 0.5).
+    float radius = 0.5f;        ///< End circle radius, ≥ 0. 0 paints the last stop. Default: 0.5.
+    Point focal;                ///< Focal circle centre. Default: (0.5, 0.5).
+    float focal_radius = 0.0f;  ///< Focal circle radius, ≥ 0. Default: 0.
+};
+
+/// t grows with the angle around `center`, from start_angle_deg (t = 0) to end_angle_deg
+/// (t = 1), clockwise on screen (y down), angle 0 along +x. end ≤ start paints the last stop
+/// (as Skia does). Spread applies outside [start, end].
+struct SweepGradient {
+    GradientCommon common;
+    Point center;                  ///< Default: (0, 0).
+    float start_angle_deg = 0.0f;  ///< Default: 0.
+    float end_angle_deg = 360.0f;  ///< Default: 360.
+};
+
+/// What an image paint does outside the image.
+enum class Extend : std::uint8_t {
+    kNone,     ///< Transparent outside. Default.
+    kPad,      ///< The edge pixels continue.
+    kRepeat,   ///< The image tiles.
+    kReflect,  ///< The image tiles, every other copy mirrored.
+};
+
+/// How an image paint samples its pixels.
+enum class ImageFilter : std::uint8_t {
+    kNearest,   ///< The pixel whose square holds the sample point.
+    kBilinear,  ///< Default. Bilinear between the four nearest pixel centres.
+    /// Bilinear when magnified; when minified, smoothed so no pixel is skipped (bicubic or
+    /// mipmapped, the renderer's choice). SVG image-rendering: optimizeQuality.
+    kSmooth,
+};
+
+/// A bitmap as paint. Image pixel (i, j) covers [i, i+1] × [j, j+1] in image space.
+struct ImagePaint {
+    /// Premultiplied pixels. Null or empty: the paint draws nothing.
+    std::shared_ptr<const Pixmap> image;
+    /// Maps image space to the painted shape's user space. Default: identity.
+    Transform transform;
+    /// Default: kNone.
+    Extend extend = Extend::kNone;
+    /// Default: kBilinear.
+    ImageFilter filter = ImageFilter::kBilinear;
+    /// Multiplies the image's alpha, [0, 1]. Default: 1.
+    float opacity = 1.0f;
+};
+
+/// A scene drawn once into a tile and repeated over the plane (SVG pattern). Renderers draw
+/// the tile at device resolution (the tile's size on the output), so it stays sharp at any
+/// zoom, and repeat it.
+struct ScenePattern {
+    /// Drawn in pattern space, clipped to `tile`. Null: the paint draws nothing.
+    std::shared_ptr<const Group> content;
+    /// One tile in pattern space (before `units`); it repeats at its width and height. An
+    /// empty or zero-sized tile draws nothing. Default: empty.
+    Rect tile;
+    /// Maps pattern space to the painted shape's user space (SVG patternTransform).
+    /// Default: identity.
+    Transform transform;
+    /// Units of `tile` (SVG patternUnits). Default: kUserSpace.
+    PaintUnits units = PaintUnits::kUserSpace;
+    /// Units of `content` (SVG patternContentUnits; with a viewBox the document builds the
+    /// content transform itself and passes kUserSpace). Default: kUserSpace.
+    PaintUnits content_units = PaintUnits::kUserSpace;
+};
+
+/// What fills a shape or a stroke. Hatches and stipples join this variant with issue #4.
+using Paint = std::variant<SolidPaint, LinearGradient, RadialGradient, SweepGradient, ImagePaint,
+                           ScenePattern>;
 
 }  // namespace vellum

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <variant>
@@ -38,24 +39,51 @@ struct Shape {
 };
 
 struct Node;
+struct Group;
 
-/// A group of nodes with its own transform and opacity. A group with opacity < 1 is composited
-/// as an isolated layer (its children blend with each other first), as SVG requires.
+/// A coverage mask for a group: `content` is rendered (in the group's own coordinates, after
+/// Group::transform) into an isolated layer, and each pixel of the masked group is multiplied
+/// by the layer's alpha (kAlpha) or by its luminance times alpha (kLuminance, SVG's
+/// linearRGB-free luminance: 0.2125 R + 0.7154 G + 0.0721 B of the straight colour). SVG
+/// clipPath is a kAlpha mask of opaque shapes; SVG mask is kLuminance or kAlpha (mask-type).
+/// A clip or mask on `content` itself nests (a clip-path on a clipPath, a mask on a mask).
+struct Mask {
+    enum class Kind : std::uint8_t { kAlpha, kLuminance };
+    /// Default: kAlpha.
+    Kind kind = Kind::kAlpha;
+    /// Null or empty: everything is masked out.
+    std::shared_ptr<const Group> content;
+};
+
+/// A group of nodes with its own transform, opacity, clip and mask. A group with opacity < 1,
+/// a clip or a mask is composited as an isolated layer (its children blend with each other
+/// first), as SVG requires: layer × clip × mask × opacity, over what is below.
 struct Group {
     /// Maps the group's coordinates to its parent's. Default: identity.
     Transform transform;
     /// Range [0, 1]. Default: 1.
     float opacity = 1.0f;
+    /// Applied first. Default: none.
+    std::shared_ptr<const Mask> clip;
+    /// Applied after the clip. Default: none.
+    std::shared_ptr<const Mask> mask;
     std::vector<Node> children;
 
-    /// True when the group must be rendered into a layer (opacity below 1).
-    bool needs_layer() const { return opacity < 1.0f; }
+    /// True when the group must be rendered into a layer.
+    bool needs_layer() const { return opacity < 1.0f || clip != nullptr || mask != nullptr; }
 };
 
 /// One element of the scene tree.
 struct Node {
     std::variant<Shape, Group> item;
 };
+
+/// `paint` with PaintUnits::kObjectBoundingBox geometry mapped into user space through
+/// `bounds` (the painted shape's bounding box without stroke, SVG's objectBoundingBox), and
+/// kUserSpace paints returned as they are. nullopt when the paint draws nothing: an
+/// objectBoundingBox paint on a box of zero width or height (SVG: such a paint is not
+/// rendered), or a singular paint transform.
+std::optional<Paint> resolve_paint_units(const Paint& paint, const Rect& bounds);
 
 /// A document ready to render: a size in user units and a root group. A renderer maps the
 /// rectangle [0, width] × [0, height] onto its output through RenderOptions::view.
