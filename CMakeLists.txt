@@ -16,6 +16,7 @@ option(VELLUM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VELLUM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VELLUM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(VELLUM_BUILD_EXAMPLES "Build the examples" ON)
+option(VELLUM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 include(cmake/vellum_warnings.cmake)
 
@@ -34,6 +35,10 @@ if(VELLUM_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(VELLUM_BUILD_FUZZERS)
+    # Coverage instrumentation for everything, so libFuzzer sees edges inside the library.
+    add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Modules, in dependency order (DESIGN.md §1).
@@ -60,4 +65,7 @@ endif()
 if(VELLUM_BUILD_BENCH)
     find_package(benchmark REQUIRED)
     add_subdirectory(bench)
+endif()
+if(VELLUM_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
 endif()

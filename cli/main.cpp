@@ -30,6 +30,9 @@ constexpr int kMaxCairoSidePx = 16384;
 // and PNG itself allows 2^31 − 1 per side.
 constexpr double kMaxGlSidePx = 1 << 20;
 constexpr double kMaxGlPixels = 2147483648.0;
+// The default output budget, 2^26 pixels (an 8192 px square): a hostile document's declared
+// size cannot make a render run for minutes; --max-pixels raises it up to kMaxGlPixels.
+constexpr double kDefaultMaxPixels = 67108864.0;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 1;
@@ -38,7 +41,8 @@ constexpr int kExitUsage = 2;
 constexpr const char* kUsage =
     "usage: vellum render INPUT -o OUTPUT.png [--backend gl|cairo] [--aa analytic|msaa|none]\n"
     "                     [--gl-context osmesa|egl]\n"
-    "                     [--width PX | --height PX | --zoom F] [--background COLOR]\n"
+    "                     [--width PX | --height PX | --zoom F] [--max-pixels N]\n"
+    "                     [--background COLOR]\n"
     "                     [--font-dir DIR]... [--skip-system-fonts] [--font-family NAME]\n"
     "                     [--serif-family NAME] [--sans-serif-family NAME]\n"
     "                     [--cursive-family NAME] [--fantasy-family NAME]\n"
@@ -80,6 +84,7 @@ struct RenderArgs {
     std::optional<int> width_px;
     std::optional<int> height_px;
     std::optional<double> zoom;
+    double max_pixels = kDefaultMaxPixels;
     Color background = Color::transparent();
     FontOptions fonts;
     bool verbose = false;
@@ -152,6 +157,13 @@ std::optional<std::string> parse_render_args(const std::vector<std::string>& arg
             if (!z || !(*z > 0.0)) return "invalid --zoom '" + v + "' (a number > 0)";
             args.zoom = *z;
             ++size_options;
+        } else if (a == "--max-pixels") {
+            if (!value(v)) return "missing value for --max-pixels";
+            const std::optional<double> n = parse_double(v);
+            if (!n || !(*n >= 1.0) || *n > kMaxGlPixels) {
+                return "invalid --max-pixels '" + v + "' (1 to 2147483648)";
+            }
+            args.max_pixels = std::floor(*n);
         } else if (a == "--background") {
             if (!value(v)) return "missing value for --background";
             const std::optional<Color> c = parse_svg_color(v);
@@ -261,6 +273,13 @@ int run_render(const std::vector<std::string>& argv) {
                            (cairo ? std::to_string(kMaxCairoSidePx) + " px per side limit of "
                                                                       "the cairo backend"
                                   : std::string("limit of 2^31 pixels")));
+    }
+    if (out_w * out_h > args.max_pixels) {
+        return input_error(svg_options.filename + ": output size " +
+                           std::to_string(static_cast<long long>(out_w)) + "x" +
+                           std::to_string(static_cast<long long>(out_h)) + " exceeds " +
+                           std::to_string(static_cast<long long>(args.max_pixels)) +
+                           " pixels (raise the limit with --max-pixels N)");
     }
     RenderOptions options;
     options.width_px = static_cast<int>(out_w);

@@ -18,7 +18,7 @@ function(vellum_test name)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
-foreach(suite vector text image scene cairo_ref svg gl_backend cli conformance)
+foreach(suite vector fill text image scene cairo_ref svg gl_backend cli robustness conformance)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
         add_subdirectory(${suite})
     endif()

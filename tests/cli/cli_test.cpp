@@ -250,5 +250,30 @@ TEST_F(Cli, CompareReportsStats) {
     EXPECT_EQ(missing.exit_code, 1);
 }
 
+TEST_F(Cli, OutputSizeIsCappedByDefaultAndTheFlagMovesTheCap) {
+    // A document declaring a 20000 px square would take minutes: the default budget of 2^26
+    // pixels refuses it with a clear error (issue #6 hardening), before any rendering.
+    const fs::path huge = dir_ / "huge.svg";
+    std::ofstream(huge) << "<svg xmlns='http://www.w3.org/2000/svg' width='20000' "
+                           "height='20000'><rect width='10' height='10'/></svg>";
+    const fs::path png = dir_ / "out.png";
+    const RunResult r = run("render " + quote(huge.string()) + " -o " + quote(png.string()));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("exceeds 67108864 pixels"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--max-pixels"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    // 100 × 50 = 5000 pixels: one below the cap refuses, at the cap renders.
+    const std::string small = quote(fixture("solid-rect.svg")) + " -o " + quote(png.string()) +
+                              " --width 100 --backend cairo";
+    ASSERT_EQ(run("render " + small).exit_code, 0);
+    const auto img = read_png(png.string());
+    ASSERT_TRUE(img.ok());
+    const long long pixels = static_cast<long long>(img->width()) * img->height();
+    EXPECT_EQ(run("render " + small + " --max-pixels " + std::to_string(pixels)).exit_code, 0);
+    EXPECT_EQ(run("render " + small + " --max-pixels " + std::to_string(pixels - 1)).exit_code, 1);
+    EXPECT_EQ(run("render " + small + " --max-pixels 0").exit_code, 2);
+    EXPECT_EQ(run("render " + small + " --max-pixels lots").exit_code, 2);
+}
+
 }  // namespace
 }  // namespace vellum

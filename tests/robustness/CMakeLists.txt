@@ -1,0 +1,25 @@
+# Robustness against hostile and damaged input (issue #6): in-process mutation testing, and the
+# CLI run over mutated documents under time and memory limits.
+vellum_test(robustness_tests
+    SOURCES
+        mutation_test.cpp
+    DEPS vellum::svg vellum::cairo_ref vellum::text
+    LABEL robustness)
+
+# The mutation engine as a program, so the CLI test mutates exactly as the in-process one.
+add_executable(mutate_docs mutate_docs.cpp)
+target_compile_definitions(mutate_docs PRIVATE
+    VELLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VELLUM_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures")
+vellum_target_defaults(mutate_docs)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME cli_mutation
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_mutation.py
+            --vellum $<TARGET_FILE:vellum>
+            --mutate-docs $<TARGET_FILE:mutate_docs>
+            --workdir ${CMAKE_BINARY_DIR}/test-out/cli_mutation
+            --count 200)
+    set_tests_properties(cli_mutation PROPERTIES LABELS robustness TIMEOUT 900)
+endif()

@@ -1,0 +1,108 @@
+// Mutation testing of the document path (issue #6): thousands of damaged documents, each
+// parsed and rendered in-process under whatever sanitizers the build has. Every document must
+// either parse, with its diagnostics, and render, or fail with a "FILE:LINE:COL: what" error —
+// never crash, and never take more than a bounded time. The process-level twin,
+// cli_mutation.py, checks the exit codes, signals, time and memory of the CLI itself.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mutation.h"
+#include "seeds.h"
+#include "vellum/cairo_ref/cairo_renderer.h"
+#include "vellum/svg/svg.h"
+#include "vellum/text/font_database.h"
+
+namespace vellum {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_file;
+using testing::seed_documents;
+
+text::FontDatabase make_fonts() {
+    text::FontDatabaseOptions options;
+    options.skip_system_fonts = true;
+    text::FontDatabase fonts(options);
+    // DejaVu from fonts-dejavu-core (CI installs it): text elements then take the layout path.
+    (void)fonts.add_font_dir("/usr/share/fonts/truetype/dejavu");
+    fonts.set_default_family("DejaVu Sans");
+    return fonts;
+}
+
+// Parses and renders one document; returns a failure description, or "" when it behaved.
+// `rendered` counts the documents that got as far as the renderer.
+std::string check_document(const std::string& doc, text::FontDatabase& fonts, int& rendered) {
+    SvgOptions options;
+    options.filename = "mutant.svg";
+    options.fonts = &fonts;
+    auto parsed = parse_svg(doc, options);
+    if (!parsed.ok()) {
+        const std::string& message = parsed.error().message;
+        // "FILE:LINE:COL: what", or "FILE: what" for whole-document limits.
+        if (message.rfind("mutant.svg:", 0) != 0) return "error without position: " + message;
+        return "";
+    }
+    const Scene& scene = parsed.value().scene;
+    // 64 px on the long side keeps thousands of renders cheap under ASan.
+    const float longest = std::max(scene.width, scene.height);
+    const double scale = longest > 0.0f ? 64.0 / static_cast<double>(longest) : 1.0;
+    RenderOptions render;
+    render.width_px = std::clamp(static_cast<int>(static_cast<double>(scene.width) * scale), 1, 64);
+    render.height_px =
+        std::clamp(static_cast<int>(static_cast<double>(scene.height) * scale), 1, 64);
+    render.view = Transform::scale(scale, scale);
+    ++rendered;
+    CairoRenderer renderer;
+    auto pixels = renderer.render(scene, render);
+    if (!pixels.ok() && pixels.error().message.empty()) return "render error without message";
+    return "";
+}
+
+TEST(Mutation, ThousandsOfDamagedDocumentsParseOrFailCleanly) {
+    const std::vector<std::string> seeds = seed_documents();
+    ASSERT_GE(seeds.size(), 5u);
+    text::FontDatabase fonts = make_fonts();
+    // Seeded: a failure message names the iteration, and the same seed replays it.
+    std::mt19937 rng(20261214);
+    constexpr int kDocuments = 6000;
+    // Generous against ASan's slow-down: the whole-document limits (use expansion, nesting,
+    // element count) are there to keep every document far below this.
+    constexpr auto kMaxPerDocument = std::chrono::seconds(5);
+    int rendered = 0;
+    for (int i = 0; i < kDocuments; ++i) {
+        std::string doc = seeds[static_cast<std::size_t>(i) % seeds.size()];
+        const int edits = 1 + static_cast<int>(rng() % 3);
+        for (int k = 0; k < edits; ++k) doc = testing::mutate(std::move(doc), rng);
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::string failure = check_document(doc, fonts, rendered);
+        const auto elapsed = std::chrono::steady_clock::now() - t0;
+        ASSERT_EQ(failure, "") << "document " << i << ":\n" << doc;
+        ASSERT_LT(elapsed, kMaxPerDocument) << "document " << i << ":\n" << doc;
+    }
+    // The mutations must leave most documents valid enough to reach the renderer, or this
+    // test would only exercise the XML parser's error path.
+    EXPECT_GT(rendered, kDocuments / 3);
+}
+
+TEST(Mutation, FuzzRegressionsStayFixed) {
+    // Inputs libFuzzer once crashed or hung on (fuzz/README.md); each is kept here for good.
+    const fs::path dir = VELLUM_FIXTURES_DIR "/fuzz";
+    if (!fs::is_directory(dir)) GTEST_SKIP() << "no fuzz regressions recorded";
+    text::FontDatabase fonts = make_fonts();
+    int rendered = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_EQ(check_document(read_file(entry.path()), fonts, rendered), "") << entry.path();
+    }
+}
+
+}  // namespace
+}  // namespace vellum
