@@ -1,7 +1,7 @@
 // Renders the perf workloads (same shapes as ../shared/perf/gen_scenes.py: 1024×1024, fixed
-// seeds) through the GL backend (analytic, msaa) and Cairo in one run, so ratios hold on a noisy
-// machine. Each iteration is a whole frame: planning, GL work and readback into a Pixmap, against
-// Cairo's render into a Pixmap.
+// seeds, plus gradient and pattern fills of issue #4) through the GL backend (analytic, msaa) and
+// Cairo in one run, so ratios hold on a noisy machine. Each iteration is a whole frame: planning,
+// GL work and readback into a Pixmap, against Cairo's render into a Pixmap.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -116,6 +116,89 @@ Scene star10k() {
     return canvas.finish();
 }
 
+// 1,000 random closed 4-cubic paths filled with gradients: linear and radial (with a focal
+// point) alternating, three stops each, spreads mixed, fill-opacity 0.9 (issue #4).
+Scene gradients1k() {
+    std::mt19937 rng(5);
+    Canvas canvas(kSize, kSize);
+    const Spread spreads[] = {Spread::kPad, Spread::kRepeat, Spread::kReflect};
+    for (int i = 0; i < 1000; ++i) {
+        const Path path = cubic_path(rng);
+        const Rect b = path.control_bounds();
+        GradientCommon common;
+        common.stops = {
+            {0.0f, random_color(rng)}, {0.5f, random_color(rng)}, {1.0f, random_color(rng)}};
+        common.spread = spreads[i % 3];
+        const Point c{0.5f * (b.left + b.right), 0.5f * (b.top + b.bottom)};
+        Shape shape;
+        shape.path = std::make_shared<const Path>(path);
+        if (i % 2 == 0) {
+            LinearGradient g;
+            g.common = std::move(common);
+            g.start = {b.left, b.top};
+            g.end = {c.x, c.y + uniform(rng, 0, 30)};
+            shape.fill = FillStyle{g, FillRule::kNonZero, 0.9f};
+        } else {
+            RadialGradient g;
+            g.common = std::move(common);
+            g.center = c;
+            g.radius = uniform(rng, 20, 50);
+            g.focal = {c.x + uniform(rng, -10, 10), c.y + uniform(rng, -10, 10)};
+            shape.fill = FillStyle{g, FillRule::kNonZero, 0.9f};
+        }
+        canvas.draw(std::move(shape));
+    }
+    return canvas.finish();
+}
+
+// 1,000 random closed 4-cubic paths filled with scene patterns: four tiles (stripes, dots,
+// checks, a cross), user space units, so each tile renders once a frame (issue #4).
+Scene patterns1k() {
+    std::mt19937 rng(6);
+    std::vector<ScenePattern> patterns;
+    for (int k = 0; k < 4; ++k) {
+        Canvas tile(12, 12);
+        const Color ink = random_color(rng);
+        switch (k) {
+            case 0:
+                tile.fill(*PathBuilder().add_rect(Rect::from_xywh(0, 0, 5, 12)).finish(),
+                          SolidPaint{ink});
+                break;
+            case 1:
+                tile.fill(*PathBuilder().add_ellipse({6, 6}, {3.5f, 3.5f}).finish(),
+                          SolidPaint{ink});
+                break;
+            case 2:
+                tile.fill(*PathBuilder()
+                               .add_rect(Rect::from_xywh(0, 0, 6, 6))
+                               .add_rect(Rect::from_xywh(6, 6, 6, 6))
+                               .finish(),
+                          SolidPaint{ink});
+                break;
+            default:
+                tile.fill(*PathBuilder()
+                               .add_rect(Rect::from_xywh(5, 0, 2, 12))
+                               .add_rect(Rect::from_xywh(0, 5, 12, 2))
+                               .finish(),
+                          SolidPaint{ink});
+                break;
+        }
+        ScenePattern p;
+        p.content = std::make_shared<const Group>(tile.finish().root);
+        p.tile = Rect::from_xywh(0, 0, 12, 12);
+        p.transform = Transform::rotate(0.25 * k);
+        patterns.push_back(std::move(p));
+    }
+    Canvas canvas(kSize, kSize);
+    for (int i = 0; i < 1000; ++i) {
+        Shape shape;
+        shape.path = std::make_shared<const Path>(cubic_path(rng));
+        shape.fill = FillStyle{patterns[static_cast<std::size_t>(i % 4)], FillRule::kNonZero, 0.9f};
+        canvas.draw(std::move(shape));
+    }
+    return canvas.finish();
+}
+
 struct Workload {
     const char* name;
     Scene scene;
@@ -129,6 +212,8 @@ std::vector<Workload>& workloads() {
         v.push_back({"strokes2k_round", strokes2k(LineJoin::kRound)});
         v.push_back({"strokes2k_miter", strokes2k(LineJoin::kMiter)});
         v.push_back({"star10k", star10k()});
+        v.push_back({"gradients1k", gradients1k()});
+        v.push_back({"patterns1k", patterns1k()});
         return v;
     }();
     return w;

@@ -40,13 +40,13 @@ constexpr int kExitUsage = 2;
 
 constexpr const char* kUsage =
     "usage: vellum render INPUT -o OUTPUT.png [--backend gl|cairo] [--aa analytic|msaa|none]\n"
-    "                     [--gl-context osmesa|egl]\n"
+    "                     [--gl-context osmesa|egl] [--text-mode auto|outline|atlas]\n"
     "                     [--width PX | --height PX | --zoom F] [--max-pixels N]\n"
     "                     [--background COLOR]\n"
     "                     [--font-dir DIR]... [--skip-system-fonts] [--font-family NAME]\n"
     "                     [--serif-family NAME] [--sans-serif-family NAME]\n"
     "                     [--cursive-family NAME] [--fantasy-family NAME]\n"
-    "                     [--monospace-family NAME] [--verbose]\n"
+    "                     [--monospace-family NAME] [--no-external] [--verbose]\n"
     "       vellum compare A.png B.png [--diff OUT.png] [--json]\n"
     "       vellum --version | --help\n"
     "\n"
@@ -81,6 +81,7 @@ struct RenderArgs {
     std::string backend = "gl";
     GlContextKind gl_context = GlContextKind::kOsMesa;
     Antialias antialias = Antialias::kAnalytic;
+    TextMode text_mode = TextMode::kAuto;
     std::optional<int> width_px;
     std::optional<int> height_px;
     std::optional<double> zoom;
@@ -88,7 +89,17 @@ struct RenderArgs {
     Color background = Color::transparent();
     FontOptions fonts;
     bool verbose = false;
+    // --no-external clears it: image elements then read no files.
+    bool allow_external = true;
 };
+
+// A whole number of pixels as text; the size may be far past any integer type (a document's
+// height of 3e38 px), where a cast would be undefined.
+std::string format_px(double px) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", px);
+    return buf;
+}
 
 std::optional<double> parse_double(const std::string& s) {
     char* end = nullptr;
@@ -145,6 +156,17 @@ std::optional<std::string> parse_render_args(const std::vector<std::string>& arg
             } else {
                 return "unknown antialiasing mode '" + v + "' (analytic, msaa or none)";
             }
+        } else if (a == "--text-mode") {
+            if (!value(v)) return "missing value for --text-mode";
+            if (v == "auto") {
+                args.text_mode = TextMode::kAuto;
+            } else if (v == "outline") {
+                args.text_mode = TextMode::kOutline;
+            } else if (v == "atlas") {
+                args.text_mode = TextMode::kAtlas;
+            } else {
+                return "unknown text mode '" + v + "' (auto, outline or atlas)";
+            }
         } else if (a == "--width" || a == "--height") {
             if (!value(v)) return "missing value for " + a;
             const std::optional<int> px = parse_positive_int(v);
@@ -174,6 +196,9 @@ std::optional<std::string> parse_render_args(const std::vector<std::string>& arg
             args.fonts.font_dirs.push_back(v);
         } else if (a == "--skip-system-fonts") {
             args.fonts.skip_system_fonts = true;
+        } else if (a == "--no-external") {
+            // image elements load data: URIs only, never files (SvgOptions::allow_external).
+            args.allow_external = false;
         } else if (a == "--font-family" || a == "--serif-family" || a == "--sans-serif-family" ||
                    a == "--cursive-family" || a == "--fantasy-family" ||
                    a == "--monospace-family") {
@@ -238,6 +263,7 @@ int run_render(const std::vector<std::string>& argv) {
     svg_options.filename = args.input == "-" ? "<stdin>" : args.input;
     const std::unique_ptr<text::FontDatabase> fonts = make_font_database(args.fonts);
     svg_options.fonts = fonts.get();
+    svg_options.allow_external = args.allow_external;
     Result<SvgDocument> doc = load_svg(args.input, svg_options);
     if (!doc) return input_error(doc.error().message);
     if (args.verbose) {
@@ -267,18 +293,15 @@ int run_render(const std::vector<std::string>& argv) {
     const bool cairo = args.backend == "cairo";
     const double max_side = cairo ? kMaxCairoSidePx : kMaxGlSidePx;
     if (out_w > max_side || out_h > max_side || out_w * out_h > kMaxGlPixels) {
-        return input_error(svg_options.filename + ": output size " +
-                           std::to_string(static_cast<long long>(out_w)) + "x" +
-                           std::to_string(static_cast<long long>(out_h)) + " exceeds the " +
+        return input_error(svg_options.filename + ": output size " + format_px(out_w) + "x" +
+                           format_px(out_h) + " exceeds the " +
                            (cairo ? std::to_string(kMaxCairoSidePx) + " px per side limit of "
                                                                       "the cairo backend"
                                   : std::string("limit of 2^31 pixels")));
     }
     if (out_w * out_h > args.max_pixels) {
-        return input_error(svg_options.filename + ": output size " +
-                           std::to_string(static_cast<long long>(out_w)) + "x" +
-                           std::to_string(static_cast<long long>(out_h)) + " exceeds " +
-                           std::to_string(static_cast<long long>(args.max_pixels)) +
+        return input_error(svg_options.filename + ": output size " + format_px(out_w) + "x" +
+                           format_px(out_h) + " exceeds " + format_px(args.max_pixels) +
                            " pixels (raise the limit with --max-pixels N)");
     }
     RenderOptions options;
@@ -287,6 +310,7 @@ int run_render(const std::vector<std::string>& argv) {
     options.view = Transform::scale(out_w / w, out_h / h);
     options.background = args.background;
     options.antialias = args.antialias;
+    options.text_mode = args.text_mode;
 
     if (cairo) {
         Result<Pixmap> pixmap = CairoRenderer().render(scene, options);

@@ -4,8 +4,10 @@
 // diagnostic, which keeps FreeType's own parser out of this target's budget.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string_view>
 
 #include "vellum/cairo_ref/cairo_renderer.h"
@@ -20,6 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // executions a second.
     constexpr float kSide = 48.0f;
     const float longest = std::max(scene.width, scene.height);
+    // The parser keeps sizes finite; a non-finite one is a parser bug worth a report.
+    if (!std::isfinite(longest)) std::abort();
     const double scale = longest > 0.0f ? static_cast<double>(kSide / longest) : 1.0;
     vellum::RenderOptions options;
     options.width_px =

@@ -6,8 +6,10 @@ vellum_module(gl_backend
     SOURCES
         src/gl_api.cpp
         src/gl_context.cpp
+        src/gl_paint.cpp
         src/gl_plan.cpp
         src/gl_renderer.cpp
+        src/gl_text.cpp
     PUBLIC_DEPS vellum::scene
     PRIVATE_DEPS vellum::vector PkgConfig::OSMESA PkgConfig::EGL Threads::Threads)
 

@@ -1,8 +1,10 @@
-# Pixels, PNG I/O and image comparison.
+# Pixels, PNG and JPEG I/O and image comparison.
+find_package(JPEG REQUIRED)
 vellum_module(image
     SOURCES
         src/pixmap.cpp
         src/png.cpp
+        src/jpeg.cpp
         src/diff.cpp
     PUBLIC_DEPS vellum::base
-    PRIVATE_DEPS PNG::PNG)
+    PRIVATE_DEPS PNG::PNG JPEG::JPEG)

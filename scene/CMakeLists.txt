@@ -2,4 +2,6 @@
 vellum_module(scene
     SOURCES
         src/canvas.cpp
-    PUBLIC_DEPS vellum::vector vellum::fill vellum::image)
+        src/paint_units.cpp
+        src/text_run.cpp
+    PUBLIC_DEPS vellum::vector vellum::fill vellum::image vellum::text)

@@ -3,6 +3,10 @@
 
 #include "vellum/cairo_ref/cairo_renderer.h"
 
+#include "cairo_mask.h"
+#include "cairo_paint.h"
+#include "cairo_text.h"
+
 #include <cairo.h>
 
 #include <algorithm>
@@ -107,18 +111,13 @@ cairo_antialias_t to_cairo(Antialias aa) {
     return aa == Antialias::kNone ? CAIRO_ANTIALIAS_NONE : CAIRO_ANTIALIAS_GRAY;
 }
 
-// Sets the source colour: a solid paint's straight colour with its alpha times `opacity`.
-void set_paint(cairo_t* cr, const Paint& paint, float opacity) {
-    std::visit(
-        [&](const auto& p) {
-            using T = std::decay_t<decltype(p)>;
-            if constexpr (std::is_same_v<T, SolidPaint>) {
-                const Color c = p.color.with_opacity(opacity);
-                cairo_set_source_rgba(cr, static_cast<double>(c.r), static_cast<double>(c.g),
-                                      static_cast<double>(c.b), static_cast<double>(c.a));
-            }
-        },
-        paint);
+// Sets the source to `paint` with its alpha times `opacity` (cairo_paint.h); false when it
+// paints nothing, so the caller skips the fill or stroke. `bounds`: the shape's box for
+// objectBoundingBox units; `draw` renders pattern tiles (a failure there paints nothing).
+bool set_paint(cairo_t* cr, const Paint& paint, float opacity, const Rect& bounds = Rect::empty(),
+               const cairo_detail::DrawContentFn& draw = {}) {
+    Result<bool> painted = cairo_detail::set_paint_source(cr, paint, opacity, bounds, draw);
+    return painted && *painted;
 }
 
 // Appends `path` to Cairo's current path (in the current user space).
@@ -185,12 +184,19 @@ class SceneWalker {
         for (const Node& node : group.children) {
             if (const auto* shape = std::get_if<Shape>(&node.item)) {
                 draw_shape(*shape);
-            } else {
-                status = draw_group(std::get<Group>(node.item), depth + 1);
+            } else if (const auto* child = std::get_if<Group>(&node.item)) {
+                status = draw_group(*child, depth + 1);
+            } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
+                draw_text(*run);
             }
             if (!status) break;
         }
-        if (layer) {
+        if (layer && (group.clip != nullptr || group.mask != nullptr)) {
+            // Clip and mask layers (cairo_mask.cpp); on failure the group is still popped.
+            const Status masked = cairo_detail::composite_masked_layer(
+                cr_, group, [&](const Group& content) { return draw_group(content, depth + 1); });
+            if (status) status = masked;
+        } else if (layer) {
             // Isolated layer composited with the group's opacity (SVG group opacity).
             cairo_pop_group_to_source(cr_);
             cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
@@ -201,17 +207,24 @@ class SceneWalker {
     }
 
   private:
-    void draw_shape(const Shape& shape) {
+    // `text`: the run `shape` outlines, whose path comes from cairo_glyph_path (cairo_text.h).
+    void draw_shape(const Shape& shape, const TextRun* text = nullptr) {
         if (shape.path == nullptr || shape.path->empty()) return;
-        emit_path(cr_, *shape.path);
+        if (text != nullptr) {
+            cairo_detail::text_path(cr_, *text, to_cairo(options_.antialias));
+        } else {
+            emit_path(cr_, *shape.path);
+        }
         const cairo_antialias_t aa = to_cairo(options_.antialias);
         if (shape.fill && shape.fill->opacity > 0.0f) {
             cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
             cairo_set_antialias(cr_, aa);
             cairo_set_tolerance(cr_, tolerance_px_);
             cairo_set_fill_rule(cr_, to_cairo(shape.fill->rule));
-            set_paint(cr_, shape.fill->paint, shape.fill->opacity);
-            cairo_fill_preserve(cr_);
+            if (set_paint(cr_, shape.fill->paint, shape.fill->opacity,
+                          paint_bounds(shape, shape.fill->paint), tile_drawer())) {
+                cairo_fill_preserve(cr_);
+            }
         }
         if (shape.stroke && shape.stroke->opacity > 0.0f && shape.stroke->style.width > 0.0f &&
             std::isfinite(shape.stroke->style.width)) {
@@ -241,10 +254,45 @@ class SceneWalker {
                 if (offset < 0.0) offset += period;
                 cairo_set_dash(cr_, dashes.data(), static_cast<int>(dashes.size()), offset);
             }
-            set_paint(cr_, shape.stroke->paint, shape.stroke->opacity);
-            cairo_stroke_preserve(cr_);
+            if (set_paint(cr_, shape.stroke->paint, shape.stroke->opacity,
+                          paint_bounds(shape, shape.stroke->paint), tile_drawer())) {
+                cairo_stroke_preserve(cr_);
+            }
         }
         cairo_new_path(cr_);
+    }
+
+    // A TextRun: filled and stroked as its outline Shape, the path from cairo_glyph_path; in
+    // kAtlas mode the fill goes through cairo_show_glyphs instead (cairo_text.h).
+    void draw_text(const TextRun& run) {
+        std::optional<Shape> shape = run.as_shape();
+        if (!shape) return;
+        if (shape->fill && cairo_detail::use_show_glyphs(run, options_.text_mode)) {
+            if (shape->fill->opacity > 0.0f) {
+                cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
+                if (set_paint(cr_, shape->fill->paint, shape->fill->opacity,
+                              paint_bounds(*shape, shape->fill->paint), tile_drawer())) {
+                    cairo_detail::show_text_glyphs(cr_, run, to_cairo(options_.antialias));
+                }
+            }
+            shape->fill.reset();
+        }
+        draw_shape(*shape, &run);
+    }
+
+    // objectBoundingBox paints need the shape's box (SVG: the tight geometry bounds, stroke
+    // excluded); solid paints skip the work.
+    static Rect paint_bounds(const Shape& shape, const Paint& paint) {
+        if (std::holds_alternative<SolidPaint>(paint) || shape.path == nullptr) return {};
+        return shape.path->tight_bounds();
+    }
+
+    // Pattern tiles are drawn by a walker of their own on the tile's context (cairo_paint.h).
+    cairo_detail::DrawContentFn tile_drawer() const {
+        return [this](cairo_t* cr, const Group& content) {
+            SceneWalker walker(cr, options_);
+            return walker.draw_group(content, 1);
+        };
     }
 
     cairo_t* cr_;

@@ -51,7 +51,10 @@ namespace vellum::gl {
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                   \
     X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                         \
     X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                                   \
+    X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                         \
+    X(PFNGLTEXSUBIMAGE3DPROC, TexSubImage3D)                                   \
     X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                   \
+    X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                 \
     X(PFNGLCREATESHADERPROC, CreateShader)                                     \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                     \
     X(PFNGLCOMPILESHADERPROC, CompileShader)                                   \

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <optional>
 
+#include "vellum/text/outline.h"
 #include "vellum/vector/flatten.h"
 #include "vellum/vector/stroke.h"
 
@@ -140,6 +141,7 @@ struct Builder {
     std::vector<BatchBuild>& batches;  // batches[k - 1] is batch k of the open segment
     std::size_t used = 0;              // batches in use (the rest is spare capacity)
     int page = -1;                     // the open segment's atlas page, if any
+    bool glyph_quads = false;          // the open segment has kGlyph quads (gl_text.h)
     int shelf_x = 0, shelf_y = 0, shelf_h = 0;
     FlatPath& flat;  // reused between paths
     int depth = 0;
@@ -178,6 +180,14 @@ struct Builder {
 
     void flush_segment() {
         const std::size_t first_new = plan.vertices.size();
+        // The glyphs this segment's quads read, written before its first batch (gl_text.h).
+        int glyph_upload = -1;
+        if (plan.glyphs != nullptr && used > 0 && glyph_quads) {
+            if (std::optional<GlyphUpload> up = plan.glyphs->take_upload()) {
+                plan.glyph_uploads.push_back(std::move(*up));
+                glyph_upload = static_cast<int>(plan.glyph_uploads.size()) - 1;
+            }
+        }
         // One reservation for the whole segment: growing by doubling would copy (and fault
         // in) the frame's vertices several times over on a first frame.
         std::size_t total = plan.vertices.size();
@@ -204,6 +214,7 @@ struct Builder {
             step.batch.cover_stencil = append(b.cover_stencil);
             step.batch.cover = append(b.cover);
             if (k == 0 && page >= 0) step.batch.atlas_page = page;
+            if (k == 0) step.batch.glyph_upload = glyph_upload;
             if (!step.batch.mask_area.empty()) plan.uses_mask = true;
             plan.steps.push_back(step);
         }
@@ -216,19 +227,23 @@ struct Builder {
             plan.atlas_height = std::max(plan.atlas_height, p.height);
         }
         page = -1;
+        glyph_quads = false;
         // A pass over the new vertices: cheap next to writing them, and it cannot miss a mode.
         std::uint32_t modes = plan.modes;
         for (std::size_t i = first_new; i < plan.vertices.size(); ++i) {
             modes |= 1u << static_cast<unsigned>(plan.vertices[i].mode);
         }
-        plan.modes = modes;
+        // With the paint kinds the records use (gl_paint.h), which specialise the shader.
+        plan.modes = modes | plan.paints.kinds;
         if (sink && !plan.steps.empty()) {
             sink(plan);
             plan.vertices.clear();
             plan.steps.clear();
             plan.pages.clear();
+            plan.glyph_uploads.clear();
             plan.atlas_width = plan.atlas_height = 0;
             plan.modes = 0;
+            plan.paints.end_chunk();
         }
     }
 
@@ -391,7 +406,9 @@ struct Builder {
         return sign != 0 && x_flips <= 2 && y_flips <= 2;
     }
 
-    void add_flat(FillRule rule, const PremulColor& color) {
+    // `painted`: `color` is a paint reference (gl_paint.h's PaintRef), drawn with the painted
+    // twins of the cover modes.
+    void add_flat(FillRule rule, const PremulColor& color, bool painted = false) {
         if (color.a <= 0.0f) return;
         if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
         const PixelRect rect = pixel_rect(flat.bounds, options.width_px, options.height_px);
@@ -407,7 +424,7 @@ struct Builder {
                 // scene order.
                 const int index = std::max(1, any);
                 footprint(batch(index).cover, (*tri)[0], (*tri)[1], (*tri)[2],
-                          Mode::kDirectTriangle, color);
+                          paint_mode(Mode::kDirectTriangle, painted), color);
                 grid.mark(rect, index, false);
                 return;
             }
@@ -449,7 +466,7 @@ struct Builder {
                                        dst, static_cast<std::size_t>(p.width), &plan.scratch_spans);
                 std::vector<Vertex>& cover = batch(index).cover;
                 const std::size_t first = cover.size();
-                const Mode mode = Mode::kAtlasCoverage;
+                const Mode mode = paint_mode(Mode::kAtlasCoverage, painted);
                 // Cover bands of 4 rows, each only as wide as its non-zero columns: strokes
                 // and curvy fills leave most of their rectangle empty, and every covered
                 // fragment costs a texel fetch and a blend.
@@ -485,7 +502,9 @@ struct Builder {
                 footprint(b.mask_area, pivot, p, q, Mode::kMaskArea, color);
             });
             quad(b.cover, rect,
-                 rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd, color);
+                 paint_mode(rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd,
+                            painted),
+                 color);
             grid.mark(rect, index, true);
             return;
         }
@@ -498,7 +517,7 @@ struct Builder {
             const Point p0 = flat.points[c.begin];
             for (std::uint32_t i = c.begin + 1; i + 1 < c.end; ++i) {
                 for (Point v : {p0, flat.points[i], flat.points[i + 1]}) {
-                    cover.push_back(vertex(v, Mode::kSolid, color));
+                    cover.push_back(vertex(v, paint_mode(Mode::kSolid, painted), color));
                 }
             }
             grid.mark(rect, index, false);
@@ -512,15 +531,41 @@ struct Builder {
         for_each_fan_triangle([&](Point pivot, Point p, Point q) {
             for (Point v : {pivot, p, q}) fan.push_back(vertex(v, Mode::kSolid, color));
         });
-        quad(b.cover_stencil, rect, Mode::kSolid, color);
+        quad(b.cover_stencil, rect, paint_mode(Mode::kSolid, painted), color);
         grid.mark(rect, index, false);
     }
 
     static PremulColor paint_color(const Paint& paint, float opacity) {
-        // TODO(#4): gradients and patterns in the cover shader; until then they draw nothing.
+        // Solid paints only (gradients and patterns go through add_painted_flat).
         const auto* solid = std::get_if<SolidPaint>(&paint);
         if (solid == nullptr) return PremulColor{};
         return solid->color.with_opacity(opacity).premultiplied();
+    }
+
+    // The painted twin of a colour-using mode (gl_paint.h).
+    static Mode paint_mode(Mode mode, bool painted) {
+        return painted ? static_cast<Mode>(static_cast<int>(mode) + kPaintedModeOffset) : mode;
+    }
+
+    // add_flat with any paint: solid paints as a flat colour, others as a paint record. A
+    // chunk whose image slots are full ends first (with a sink; without one such a path draws
+    // nothing).
+    void add_painted_flat(FillRule rule, const Paint& paint, float opacity, const Shape& shape,
+                          const Transform& xf) {
+        if (std::holds_alternative<SolidPaint>(paint)) {
+            add_flat(rule, paint_color(paint, opacity));
+            return;
+        }
+        const Rect bounds = shape.path->tight_bounds();
+        PaintRef ref;
+        AddPaint added =
+            add_paint(plan.paints, paint, opacity, xf, bounds, options, config.tiles, ref);
+        if (added == AddPaint::kSlotsFull && sink) {
+            flush_segment();
+            added = add_paint(plan.paints, paint, opacity, xf, bounds, options, config.tiles, ref);
+        }
+        if (added == AddPaint::kOk) add_flat(rule, ref.color, ref.painted);
+        plan.paints.open_slots = 0;
     }
 
     // Whether the path's control bounds grown by `margin` user units can reach the target:
@@ -540,7 +585,7 @@ struct Builder {
         if (!shape.path || shape.path->empty()) return;
         if (shape.fill && may_touch_target(shape, xf, 0.0f)) {
             flatten(*shape.path, xf, options.approximation, flat);
-            add_flat(shape.fill->rule, paint_color(shape.fill->paint, shape.fill->opacity));
+            add_painted_flat(shape.fill->rule, shape.fill->paint, shape.fill->opacity, shape, xf);
         }
         // A stroke reaches at most width/2 × the miter limit past the path (miter joins), or
         // width/2 × √2 (square caps); 1.5 stands in for √2 with margin.
@@ -557,8 +602,178 @@ struct Builder {
             if (!outline) return;
             flatten(*outline, xf, options.approximation, flat);
             // Strokes are filled nonzero, so overlapping parts of one stroke blend once.
-            add_flat(FillRule::kNonZero, paint_color(shape.stroke->paint, shape.stroke->opacity));
+            add_painted_flat(FillRule::kNonZero, shape.stroke->paint, shape.stroke->opacity, shape,
+                             xf);
         }
+    }
+
+    // A TextRun (gl_text.cpp): the fill from the glyph atlas where gl_text.h's rules allow
+    // it, else the outline as a shape; a stroke always as an outline, after the fill.
+    void add_text(const TextRun& run, const Transform& xf) {
+        const std::optional<double> scale = atlas_text_scale(run, xf, options.text_mode);
+        if (!scale) {
+            if (std::optional<Shape> s = run.as_shape()) add_shape(*s, xf);
+            return;
+        }
+        add_atlas_text(run, xf, *scale);
+        if (run.stroke && run.outline != nullptr) add_shape(Shape{run.outline, {}, run.stroke}, xf);
+    }
+
+    // One pixel-aligned kGlyph quad per glyph (GlyphCache::place); glyphs the atlas cannot
+    // hold are drawn as their own outline.
+    void add_atlas_text(const TextRun& run, const Transform& xf, double scale) {
+        const PremulColor color = paint_color(run.fill->paint, run.fill->opacity);
+        if (color.a <= 0.0f) return;
+        if (plan.glyphs == nullptr) {
+            plan.glyphs = std::make_unique<GlyphCache>(config.glyph_page_size);
+        }
+        const auto size = static_cast<float>(static_cast<double>(run.size_px) * scale);
+        if (config.cpu_mask && add_atlas_text_cpu(run, xf, size, color)) return;
+        const std::function<void()> flush = [this] { flush_segment(); };
+        const auto w = static_cast<float>(options.width_px);
+        const auto h = static_cast<float>(options.height_px);
+        for (const TextGlyph& g : run.glyphs) {
+            if (g.font >= run.fonts.size() || run.fonts[g.font] == nullptr) continue;
+            const text::Font& font = *run.fonts[g.font];
+            // Glyphs wholly outside the target (another band or tile) are not rasterised: no
+            // glyph reaches further from its origin than the font's bbox (+ 1 px of AA).
+            const Rect fb = font.bbox_font_units();
+            const float reach = std::max({std::fabs(fb.left), std::fabs(fb.top),
+                                          std::fabs(fb.right), std::fabs(fb.bottom)}) *
+                                    size / static_cast<float>(std::max(font.units_per_em(), 1)) +
+                                1.0f;
+            const Point o = xf.map(g.position);
+            if (!(o.x + reach >= 0.0f && o.x - reach <= w && o.y + reach >= 0.0f &&
+                  o.y - reach <= h)) {
+                continue;
+            }
+            GlyphQuad q;
+            const GlyphCache::Placed placed =
+                plan.glyphs->place(font, g.glyph_id, size, o, flush, q);
+            if (placed == GlyphCache::Placed::kEmpty) continue;
+            if (placed == GlyphCache::Placed::kOutline) {
+                // Larger than a page (or no raster): this glyph alone as a path.
+                if (std::optional<Path> p = text::glyph_outline(font, g.glyph_id, run.size_px)) {
+                    add_shape(Shape{std::make_shared<const Path>(std::move(*p)), run.fill, {}},
+                              xf * Transform::translate(g.position.x, g.position.y));
+                }
+                continue;
+            }
+            if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
+            const PixelRect r{
+                std::clamp(q.x0, 0, options.width_px), std::clamp(q.y0, 0, options.height_px),
+                std::clamp(q.x1, 0, options.width_px), std::clamp(q.y1, 0, options.height_px)};
+            if (r.empty()) continue;
+            // As CPU-mask covers: no mask to share, so it only draws after what it overlaps.
+            const int index = std::max(1, grid.max_over(r).first);
+            std::vector<Vertex>& cover = batch(index).cover;
+            const std::size_t first = cover.size();
+            quad(cover, r, Mode::kGlyph, color);
+            for (std::size_t i = first; i < cover.size(); ++i) {
+                cover[i].ax = static_cast<float>(q.atlas_dx);
+                cover[i].ay = static_cast<float>(q.atlas_dy);
+                cover[i].bx = q.frac_y;
+            }
+            grid.mark(r, index, false);
+            glyph_quads = true;
+        }
+    }
+
+    // Software GL (PlanConfig::cpu_mask): the same glyph rasters and placement, composited on
+    // the CPU into the run's rectangle of the coverage atlas (glyph over glyph, a + b − ab, as
+    // Cairo composites overlapping glyphs) and covered in 4-row bands like a CPU mask: a few
+    // bands per line instead of two triangles per glyph. On llvmpipe, 2 loaded cores, the
+    // 20,000-glyph frame of text_bench took 70–80 ms this way and 84 ms as quads.
+    // False when the run's rectangle does not fit an atlas page: then quads are drawn.
+    bool add_atlas_text_cpu(const TextRun& run, const Transform& xf, float size,
+                            const PremulColor& color) {
+        if (run.outline == nullptr) return true;  // no glyph has ink
+        if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
+        // The outline's control box holds every raster but for its AA fringe (pixel_rect).
+        const PixelRect rect = pixel_rect(xf.map_rect(run.outline->control_bounds()),
+                                          options.width_px, options.height_px);
+        if (rect.empty()) return true;
+        const int w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
+        int ax = 0, ay = 0;
+        if (!atlas_alloc(w, h, ax, ay)) {
+            flush_segment();
+            if (!atlas_alloc(w, h, ax, ay)) return false;
+        }
+        const AtlasPage& p = plan.pages[static_cast<std::size_t>(page)];
+        const auto stride = static_cast<std::size_t>(p.width);
+        std::uint8_t* dst = plan.atlas_buffers[static_cast<std::size_t>(page)].get() +
+                            static_cast<std::size_t>(ay) * stride + static_cast<std::size_t>(ax);
+        // Atlas buffers are uninitialised: zero the run's rectangle first.
+        for (int y = 0; y < h; ++y) {
+            std::fill_n(dst + static_cast<std::size_t>(y) * stride, w, std::uint8_t{0});
+        }
+        std::vector<std::pair<int, int>>& spans = plan.scratch_spans;
+        spans.assign(static_cast<std::size_t>(h), {w, 0});
+        for (const TextGlyph& g : run.glyphs) {
+            if (g.font >= run.fonts.size() || run.fonts[g.font] == nullptr) continue;
+            const text::Font& font = *run.fonts[g.font];
+            GlyphQuad q;
+            // Rasters are copied out at once, so a full page is simply cleared: no flush.
+            const GlyphCache::Placed placed =
+                plan.glyphs->place(font, g.glyph_id, size, xf.map(g.position), {}, q);
+            if (placed == GlyphCache::Placed::kEmpty) continue;
+            if (placed == GlyphCache::Placed::kOutline) {
+                if (std::optional<Path> o = text::glyph_outline(font, g.glyph_id, run.size_px)) {
+                    add_shape(Shape{std::make_shared<const Path>(std::move(*o)), run.fill, {}},
+                              xf * Transform::translate(g.position.x, g.position.y));
+                }
+                continue;
+            }
+            const text::AtlasPage& src = plan.glyphs->page();
+            const auto f = static_cast<int>(std::lround(q.frac_y * 256.0f));  // 8-bit blend
+            const int x0 = std::max(q.x0, rect.x0), x1 = std::min(q.x1, rect.x1);
+            const int y0 = std::max(q.y0, rect.y0), y1 = std::min(q.y1, rect.y1);
+            if (x0 >= x1 || y0 >= y1) continue;
+            // The texel rows of this pixel row and the one above (the padding reads as 0).
+            const std::uint8_t* texels = src.pixels.data();
+            const auto src_stride = static_cast<std::size_t>(src.width);
+            const auto texel = [&](int x, int y) -> int {
+                return texels[static_cast<std::size_t>(y) * src_stride +
+                              static_cast<std::size_t>(x)];
+            };
+            for (int y = y0; y < y1; ++y) {
+                std::uint8_t* row = dst + static_cast<std::size_t>(y - rect.y0) * stride;
+                const int ty = y + q.atlas_dy;
+                for (int x = x0; x < x1; ++x) {
+                    const int tx = x + q.atlas_dx;
+                    int c = texel(tx, ty);
+                    if (f > 0) c = (c * (256 - f) + texel(tx, ty - 1) * f + 128) >> 8;
+                    if (c == 0) continue;
+                    std::uint8_t& d = row[x - rect.x0];
+                    d = static_cast<std::uint8_t>(d + c - (d * c + 127) / 255);
+                }
+                auto& [lo, hi] = spans[static_cast<std::size_t>(y - rect.y0)];
+                lo = std::min(lo, x0 - rect.x0);
+                hi = std::max(hi, x1 - rect.x0);
+            }
+        }
+        const int index = std::max(1, grid.max_over(rect).first);
+        std::vector<Vertex>& cover = batch(index).cover;
+        const std::size_t first = cover.size();
+        constexpr int kBand = 4;  // as add_flat's CPU covers
+        for (int r = 0; r < h; r += kBand) {
+            int lo = w, hi = 0;
+            for (int k = r; k < std::min(h, r + kBand); ++k) {
+                lo = std::min(lo, spans[static_cast<std::size_t>(k)].first);
+                hi = std::max(hi, spans[static_cast<std::size_t>(k)].second);
+            }
+            if (lo >= hi) continue;
+            quad(cover,
+                 PixelRect{rect.x0 + lo, rect.y0 + r, rect.x0 + hi,
+                           rect.y0 + std::min(h, r + kBand)},
+                 Mode::kAtlasCoverage, color);
+        }
+        for (std::size_t i = first; i < cover.size(); ++i) {
+            cover[i].ax = static_cast<float>(ax - rect.x0);
+            cover[i].ay = static_cast<float>(ay - rect.y0);
+        }
+        grid.mark(rect, index, false);
+        return true;
     }
 
     // A group: inline when it needs no layer, else rendered into the next layer of the stack
@@ -576,6 +791,10 @@ struct Builder {
         plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
         add_children(group, xf);
         flush_segment();
+        // Clip, then mask (scene.h): each content into the layer above, multiplied in.
+        for (const Mask* mask : {group.clip.get(), group.mask.get()}) {
+            if (mask != nullptr) add_mask(*mask, xf);
+        }
         --depth;
         std::vector<Vertex> q;
         quad(q, PixelRect{0, 0, options.width_px, options.height_px}, Mode::kComposite,
@@ -584,12 +803,33 @@ struct Builder {
         plan.modes |= 1u << static_cast<unsigned>(Mode::kComposite);
     }
 
+    // One clip or mask of the layer at `depth`: its content rendered into the next layer and
+    // multiplied into this one (kApplyMask). Null content masks everything out: an empty
+    // layer multiplies by zero.
+    void add_mask(const Mask& mask, const Transform& xf) {
+        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
+        ++depth;
+        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        if (mask.content != nullptr) add_group(*mask.content, xf);
+        flush_segment();
+        --depth;
+        const Mode mode =
+            mask.kind == Mask::Kind::kLuminance ? Mode::kMaskLuminance : Mode::kMaskAlpha;
+        std::vector<Vertex> q;
+        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, mode,
+             PremulColor{0, 0, 0, 1});
+        plan.steps.push_back(Step{Step::Kind::kApplyMask, {}, append(q)});
+        plan.modes |= 1u << static_cast<unsigned>(mode);
+    }
+
     void add_children(const Group& group, const Transform& xf) {
         for (const Node& node : group.children) {
             if (const auto* shape = std::get_if<Shape>(&node.item)) {
                 add_shape(*shape, xf);
-            } else {
-                add_group(std::get<Group>(node.item), xf);
+            } else if (const auto* child = std::get_if<Group>(&node.item)) {
+                add_group(*child, xf);
+            } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
+                add_text(*run, xf);
             }
         }
     }
@@ -862,10 +1102,12 @@ void build_plan(const Scene& scene, const RenderOptions& options, Plan& plan,
     plan.vertices.clear();
     plan.steps.clear();
     plan.pages.clear();
+    plan.glyph_uploads.clear();
     plan.atlas_width = plan.atlas_height = 0;
     plan.max_layer_depth = 0;
     plan.uses_mask = false;
     plan.modes = 0;
+    plan.paints.clear();
     Builder builder(options, plan, config, sink);
     builder.add_group(scene.root, options.view);
     builder.flush_segment();

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "gl_paint.h"
+#include "gl_text.h"
 #include "vellum/scene/renderer.h"
 #include "vellum/vector/flatten.h"
 #include "vellum/vector/point.h"
@@ -30,6 +32,14 @@ enum class Mode : std::uint8_t {
     /// Coverage (R8, fill rule already applied on the CPU) from the atlas at pixel + (ax, ay)
     /// × colour.
     kAtlasCoverage = 7,
+    /// Multiplies the target by the alpha of the finished layer (u_layer) under blend
+    /// kMultiply: a clip or an alpha mask applied to the layer below it (gl_mask.h).
+    kMaskAlpha = 8,
+    /// As kMaskAlpha with luminance × alpha of the layer (scene.h's coefficients).
+    kMaskLuminance = 9,
+    /// Glyph coverage (R8) from the glyph atlas texture at pixel + (ax, ay) × colour: atlas
+    /// text, one quad per glyph (gl_text.h).
+    kGlyph = 10,
 };
 
 /// One vertex of the frame's single vertex buffer. The triangle (a, b, c) is the same on every
@@ -58,6 +68,8 @@ struct Batch {
     Range cover;                   ///< Mask covers and direct triangles, in scene order.
     /// The Plan::pages entry uploaded into the atlas texture before this batch, or −1.
     int atlas_page = -1;
+    /// The Plan::glyph_uploads entry written into the glyph texture before this batch, or −1.
+    int glyph_upload = -1;
 };
 
 /// A page of the CPU mask atlas: CPU-accumulated coverage of many paths (fill rule applied,
@@ -76,10 +88,12 @@ inline constexpr int kAtlasMinWidth = 4096;
 
 /// One step of a frame, in order.
 struct Step {
-    enum class Kind : std::uint8_t { kBatch, kPushLayer, kPopLayer };
+    /// kApplyMask pops a layer holding a clip's or mask's content and multiplies the layer
+    /// below by it (its `composite` quad is kMaskAlpha or kMaskLuminance).
+    enum class Kind : std::uint8_t { kBatch, kPushLayer, kPopLayer, kApplyMask };
     Kind kind = Kind::kBatch;
     Batch batch;      ///< kBatch.
-    Range composite;  ///< kPopLayer: the full-target kComposite quad.
+    Range composite;  ///< kPopLayer, kApplyMask: the full-target composite quad.
 };
 
 /// Geometry of one batch while it is being collected (planner scratch, kept between frames so
@@ -110,6 +124,12 @@ struct Plan {
     /// between frames: only the rows a frame packs are ever touched, so an unused tail costs no
     /// page faults, and nothing is zeroed or moved as the atlas grows (it never reallocates).
     std::vector<std::unique_ptr<std::uint8_t[]>> atlas_buffers;
+    /// The glyph atlas of atlas text (gl_text.h), kept between frames as the renderer keeps the
+    /// glyph texture it mirrors; made by build_plan on first use.
+    std::unique_ptr<GlyphCache> glyphs;
+    /// Glyph page rectangles to write into the glyph texture, by Batch::glyph_upload (the
+    /// chunk's, with a sink).
+    std::vector<GlyphUpload> glyph_uploads;
     /// Widest and tallest atlas page of the plan (of the chunk, with a sink), 0 when none.
     int atlas_width = 0;
     int atlas_height = 0;
@@ -120,6 +140,8 @@ struct Plan {
     /// The Modes the plan's vertices use (the chunk's, with a sink), bit k for Mode k: the
     /// renderer compiles a fragment shader for just these.
     std::uint32_t modes = 0;
+    /// Paint records (frame-wide) and the chunk's images for the painted modes (gl_paint.h).
+    PaintTable paints;
     /// Planner scratch (see BatchBuild); not part of the result.
     std::vector<BatchBuild> scratch;
     FlatPath scratch_flat;
@@ -168,6 +190,12 @@ struct PlanConfig {
     /// where each footprint vertex and fragment costs CPU anyway. Paths whose fan would cover
     /// many times their rectangle use the CPU either way. Default: false.
     bool cpu_mask = false;
+    /// The frame's pattern tiles (gl_paint.h), rendered before planning. Null: patterns draw
+    /// nothing. Default: null.
+    const PatternTiles* tiles = nullptr;
+    /// Side of the glyph atlas page of atlas text, px (gl_text.h; tests shrink it to make
+    /// "atlas full" happen). Default: kGlyphPageSize.
+    int glyph_page_size = kGlyphPageSize;
 };
 
 /// Receives a frame's plan segment by segment (see build_plan).

@@ -97,6 +97,9 @@ Object make_texture(const Api& api, int width, int height, GLint internal_format
                     GLenum type) {
     GLuint id = 0;
     api.GenTextures(1, &id);
+    // On a unit no shader samples, so a texture made mid-chunk cannot unbind one in use (the
+    // paint units, gl_paint.h); StateCache sets the active unit before each bind anyway.
+    api.ActiveTexture(GL_TEXTURE0 + 15);
     api.BindTexture(GL_TEXTURE_2D, id);
     // Read only with texelFetch; nearest filtering keeps the texture complete without mips.
     api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -202,7 +205,8 @@ constexpr StencilSetting kStencilSettings[] = {
     {GL_NOTEQUAL, 0x7F, GL_ZERO, GL_ZERO, 0x7F},
 };
 
-enum class Blend : std::uint8_t { kOff, kAdd, kPremul };
+// kMultiply: dst × src.a on every channel, how a clip or mask layer is applied (kMaskAlpha).
+enum class Blend : std::uint8_t { kOff, kAdd, kPremul, kMultiply };
 
 // A small state cache: only changes reach GL (each llvmpipe state change costs CPU time).
 // Every field starts unknown (-1), so the first use of each always reaches GL.
@@ -214,7 +218,7 @@ class StateCache {
     void invalidate() {
         fbo_ = -1;
         blend_ = stencil_ = color_write_ = -1;
-        textures_[0] = textures_[1] = textures_[2] = -1;
+        textures_[0] = textures_[1] = textures_[2] = textures_[3] = -1;
     }
 
     void framebuffer(GLuint fbo) {
@@ -230,7 +234,11 @@ class StateCache {
         } else {
             api_.Enable(GL_BLEND);
             // Premultiplied source-over; kAdd sums signed areas in the float mask.
-            api_.BlendFunc(GL_ONE, b == Blend::kAdd ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
+            if (b == Blend::kMultiply) {
+                api_.BlendFunc(GL_ZERO, GL_SRC_ALPHA);
+            } else {
+                api_.BlendFunc(GL_ONE, b == Blend::kAdd ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA);
+            }
         }
         blend_ = static_cast<int>(b);
     }
@@ -271,7 +279,7 @@ class StateCache {
     int blend_ = -1;
     int stencil_ = -1;
     int color_write_ = -1;
-    std::int64_t textures_[3] = {-1, -1, -1};
+    std::int64_t textures_[4] = {-1, -1, -1, -1};
 };
 
 }  // namespace
@@ -286,6 +294,7 @@ struct GlRenderer::Impl {
         GLint size_location = -1;
     };
     Object vertex_shader;
+    Object paint_vertex_shader;  // with the paint record copy (gl_paint_shader.h)
     std::vector<Program> programs;
     Object vao, vbo;
     int max_samples = 1;
@@ -305,11 +314,18 @@ struct GlRenderer::Impl {
     std::array<AtlasTexture, 2> atlas_ring;
     std::size_t atlas_next = 0;
     GLuint atlas_current = 0;  // the texture the current chunk's covers read
+    // The glyph atlas page of atlas text (R8, unit 3), mirroring plan.glyphs (gl_text.h): both
+    // live as long as this Impl, so the CPU page's "uploaded" state stays true of it.
+    Object glyph_texture;
     // The frame in progress: layer depth and program, carried from chunk to chunk.
     int frame_depth = 0;
     const Program* frame_program = nullptr;
     gl::Plan plan;
     gl::PlanConfig plan_config;
+    // Paint table and image textures (gl_paint.h); pattern tiles nest at most this deep.
+    gl::PaintTextures paint_textures;
+    static constexpr int kMaxPatternDepth = 4;
+    int pattern_depth = 0;
 
     Result<GLuint> compile(GLenum type, const char* source, Object& out) {
         const GLuint id = api.CreateShader(type);
@@ -352,6 +368,10 @@ struct GlRenderer::Impl {
             if (std::string_view(mask) == "gpu") plan_config.cpu_mask = false;
             if (std::string_view(mask) == "cpu") plan_config.cpu_mask = true;
         }
+        // VELLUM_GL_GLYPH_PAGE=N shrinks the glyph atlas page (tests make it fill mid-frame).
+        if (const char* page = std::getenv("VELLUM_GL_GLYPH_PAGE")) {
+            plan_config.glyph_page_size = std::clamp(std::atoi(page), 16, gl::kGlyphPageSize);
+        }
 
         // No program yet: each is compiled for the modes of the first frame that needs it.
         GLuint id = 0;
@@ -384,8 +404,10 @@ struct GlRenderer::Impl {
         for (const Program& p : programs) {
             if (p.modes == modes) return &p;
         }
-        if (vertex_shader.id() == 0) {
-            auto v = compile(GL_VERTEX_SHADER, gl::kVertexShader, vertex_shader);
+        Object& vs = gl::uses_paint(modes) ? paint_vertex_shader : vertex_shader;
+        if (vs.id() == 0) {
+            const std::string vertex_source = gl::vertex_shader(modes);
+            auto v = compile(GL_VERTEX_SHADER, vertex_source.c_str(), vs);
             if (!v) return v.error();
         }
         Object fs;
@@ -396,7 +418,7 @@ struct GlRenderer::Impl {
         p.modes = modes;
         p.program = Object(&api, Object::Kind::kProgram, api.CreateProgram());
         const GLuint id = p.program.id();
-        api.AttachShader(id, vertex_shader.id());
+        api.AttachShader(id, vs.id());
         api.AttachShader(id, fs.id());
         api.LinkProgram(id);
         GLint linked = 0;
@@ -412,6 +434,8 @@ struct GlRenderer::Impl {
         api.Uniform1i(api.GetUniformLocation(id, "u_mask"), 0);
         api.Uniform1i(api.GetUniformLocation(id, "u_layer"), 1);
         api.Uniform1i(api.GetUniformLocation(id, "u_atlas"), 2);
+        api.Uniform1i(api.GetUniformLocation(id, "u_glyphs"), 3);
+        gl::set_paint_samplers(api, id);
         programs.push_back(std::move(p));
         return &programs.back();
     }
@@ -476,6 +500,21 @@ struct GlRenderer::Impl {
 
     void run_batch(StateCache& state, const gl::Plan& chunk, const Target& target,
                    const gl::Batch& b) {
+        if (b.glyph_upload >= 0) {
+            // Only the glyph page's dirty rectangle (gl_text.h); the texture is made on the
+            // first upload, which covers the whole (new, fully dirty) page.
+            const gl::GlyphUpload& up =
+                chunk.glyph_uploads[static_cast<std::size_t>(b.glyph_upload)];
+            if (glyph_texture.id() == 0) {
+                glyph_texture =
+                    make_texture(api, plan.glyphs->page_width(), plan.glyphs->page_height(), GL_R8,
+                                 GL_RED, GL_UNSIGNED_BYTE);
+            }
+            state.texture(3, glyph_texture.id());
+            api.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            api.TexSubImage2D(GL_TEXTURE_2D, 0, up.x, up.y, up.width, up.height, GL_RED,
+                              GL_UNSIGNED_BYTE, up.pixels.data());
+        }
         if (b.atlas_page >= 0) {
             // One upload for the whole segment's CPU masks, into the next texture of the ring
             // (the previous chunk may still be rasterising from the other).
@@ -523,6 +562,7 @@ struct GlRenderer::Impl {
             state.blend(Blend::kPremul);
             if (mask_texture.id() != 0) state.texture(0, mask_texture.id());
             if (atlas_current != 0) state.texture(2, atlas_current);
+            if (glyph_texture.id() != 0) state.texture(3, glyph_texture.id());
             draw(b.cover);
         }
     }
@@ -551,6 +591,9 @@ struct GlRenderer::Impl {
                        static_cast<GLsizeiptr>(chunk.vertices.size() * sizeof(gl::Vertex)),
                        chunk.vertices.data(), GL_STREAM_DRAW);
         api.UseProgram(frame_program->program.id());
+        if (gl::uses_paint(chunk.modes)) {
+            if (Status s = paint_textures.bind(api, chunk.paints, max_size); !s) return s;
+        }
         api.Uniform2f(frame_program->size_location, static_cast<float>(w), static_cast<float>(h));
         api.Viewport(0, 0, w, h);
         api.Disable(GL_DEPTH_TEST);
@@ -583,6 +626,21 @@ struct GlRenderer::Impl {
                     state.texture(1, 0);  // the layer is drawn into again later
                     break;
                 }
+                case gl::Step::Kind::kApplyMask: {
+                    // The mask content's layer multiplies the layer below it in place.
+                    const Target& mask = targets[static_cast<std::size_t>(frame_depth)];
+                    mask.resolve(api, w, h);
+                    state.invalidate();
+                    --frame_depth;
+                    state.framebuffer(targets[static_cast<std::size_t>(frame_depth)].fbo.id());
+                    state.stencil(StencilUse::kOff);
+                    state.color_write(true);
+                    state.blend(Blend::kMultiply);
+                    state.texture(1, mask.texture.id());
+                    draw(step.composite);
+                    state.texture(1, 0);
+                    break;
+                }
             }
         }
         // Hands the binned chunk to llvmpipe's rasteriser threads without waiting for them.
@@ -603,6 +661,21 @@ struct GlRenderer::Impl {
                                   " px; use render_to_png, which tiles");
         }
         if (Status s = context->make_current(); !s) return s.error();
+        // Pattern tiles first, each a frame of its own through this renderer (gl_paint.h):
+        // nothing of this frame is in the targets yet.
+        gl::PatternTiles tiles;
+        if (pattern_depth < kMaxPatternDepth) {
+            ++pattern_depth;
+            const gl::TileRenderFn tile_render =
+                [&](const Scene& s, const RenderOptions& o) -> std::shared_ptr<const Pixmap> {
+                auto pixels = render(s, o);
+                if (!pixels) return nullptr;
+                return std::make_shared<const Pixmap>(std::move(pixels.value()));
+            };
+            gl::render_pattern_tiles(scene, options, tile_render, tiles);
+            --pattern_depth;
+        }
+        paint_textures.begin_frame();
         // Targets for the frame's size (layers and the mask are added as chunks need them).
         if (Status s = ensure_targets(w, h, options.antialias, 0, false); !s) return s.error();
         StateCache clear_state(api);
@@ -615,8 +688,15 @@ struct GlRenderer::Impl {
         const gl::SegmentSink sink = [&](gl::Plan& chunk) {
             if (failure) failure = run_chunk(chunk, options);
         };
+        plan_config.tiles = &tiles;
         gl::build_plan(scene, options, plan, plan_config, sink);
-        if (!failure) return failure.error();
+        plan_config.tiles = nullptr;
+        if (!failure) {
+            // Uploads may have been skipped: the glyph page and its texture start again.
+            plan.glyphs.reset();
+            glyph_texture.reset();
+            return failure.error();
+        }
         const Target& out = targets[0];
         out.resolve(api, w, h);
         api.BindFramebuffer(GL_READ_FRAMEBUFFER, out.read_fbo());
@@ -642,8 +722,11 @@ GlRenderer::~GlRenderer() {
         impl_->mask_texture.reset();
         impl_->mask_fbo.reset();
         for (auto& atlas : impl_->atlas_ring) atlas.texture.reset();
+        impl_->glyph_texture.reset();
         impl_->programs.clear();
+        impl_->paint_textures.release();
         impl_->vertex_shader.reset();
+        impl_->paint_vertex_shader.reset();
         impl_->vao.reset();
         impl_->vbo.reset();
     }

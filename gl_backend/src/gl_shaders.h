@@ -12,6 +12,7 @@
 #include <iterator>
 #include <string>
 
+#include "gl_paint_shader.h"
 #include "gl_plan.h"
 
 namespace vellum::gl {
@@ -50,6 +51,7 @@ flat in int v_mode;
 uniform sampler2D u_mask;   // unit 0: accumulated signed area (R32F)
 uniform sampler2D u_layer;  // unit 1: a finished layer (premultiplied RGBA8)
 uniform sampler2D u_atlas;  // unit 2: CPU-accumulated coverage (R8), at pixel + v_ta
+uniform sampler2D u_glyphs;  // unit 3: the glyph atlas page (R8), at pixel + v_ta
 layout(location = 0) out vec4 o_color;
 
 // Antiderivative of h(u) = clamp(1 - u, 0, 1): the share of a unit-wide pixel row lying to the
@@ -127,27 +129,49 @@ inline constexpr const char* kModeBodies[] = {
     "o_color = vec4(0.0);",
     // kAtlasCoverage: the fill rule is already applied
     "o_color = covered(texelFetch(u_atlas, ip + ivec2(v_ta), 0).r);",
+    // kMaskAlpha: the target is multiplied by this alpha (blend kMultiply)
+    "o_color = vec4(0.0, 0.0, 0.0, texelFetch(u_layer, ip, 0).a);",
+    // kMaskLuminance: premultiplied channels, so the weighted sum is luminance × alpha
+    "o_color = vec4(0.0, 0.0, 0.0, dot(texelFetch(u_layer, ip, 0).rgb, "
+    "vec3(0.2125, 0.7154, 0.0721)));",
+    // kGlyph: atlas text (gl_text.h): pixel-aligned quads, the raster moved down by v_tb.x
+    // (text on whole-pixel baselines, v_tb.x = 0, skips the second fetch: one per quad, flat)
+    "float g = texelFetch(u_glyphs, ip + ivec2(v_ta), 0).r; "
+    "if (v_tb.x > 0.0) g = mix(g, texelFetch(u_glyphs, ip + ivec2(v_ta) - ivec2(0, 1), 0).r, "
+    "v_tb.x); o_color = covered(g);",
 };
 inline constexpr int kModeCount = static_cast<int>(std::size(kModeBodies));
+
+/// The vertex shader for the modes in `modes`: kVertexShader, plus the paint record copy when a
+/// painted mode is present (gl_paint_shader.h).
+inline std::string vertex_shader(std::uint32_t modes) {
+    return uses_paint(modes) ? painted_vertex_shader(kVertexShader) : kVertexShader;
+}
 
 /// The fragment shader for the modes in bit set `modes` (bit k: Mode k). A single mode is
 /// written without any branch; otherwise a chain over the present modes, the most frequent
 /// first. An empty set gives a shader writing zero.
 inline std::string fragment_shader(std::uint32_t modes) {
     std::string src = kFragmentPrelude;
+    // Painted modes (gl_paint.h): the paint evaluation, only for frames that use it.
+    if (uses_paint(modes)) src += paint_prelude(modes);
+    const auto mode_body = [](int k) -> std::string {
+        return k >= kPaintedModeOffset ? painted_mode_body(k) : kModeBodies[k];
+    };
     src += "void main() {\n    vec2 px = floor(gl_FragCoord.xy);\n    ivec2 ip = ivec2(px);\n";
     if (std::popcount(modes) <= 1) {
         const int k = modes == 0 ? static_cast<int>(Mode::kMaskClear) : std::countr_zero(modes);
-        src += std::string("    ") + kModeBodies[k] + "\n}\n";
+        src += "    " + mode_body(k) + "\n}\n";
         return src;
     }
     // Most frequent first: atlas covers, direct triangles, then the rest by value.
-    constexpr int kOrder[] = {7, 2, 0, 1, 3, 4, 5, 6};
+    // Painted modes (k + 16) after their solid twins.
+    constexpr int kOrder[] = {7, 10, 2, 0, 1, 3, 4, 5, 6, 8, 9, 23, 18, 16, 17, 19};
     bool first = true;
     for (int k : kOrder) {
         if ((modes & (1u << k)) == 0) continue;
         src += first ? "    if (v_mode == " : "    else if (v_mode == ";
-        src += std::to_string(k) + ") { " + kModeBodies[k] + " }\n";
+        src += std::to_string(k) + ") { " + mode_body(k) + " }\n";
         first = false;
     }
     src += "    else { o_color = vec4(0.0); }\n}\n";

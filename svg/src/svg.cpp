@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -23,7 +24,10 @@
 #include <unordered_set>
 
 #include "css.h"
+#include "image.h"
+#include "masking.h"
 #include "number_parser.h"
+#include "paint_server.h"
 #include "style.h"
 #include "text.h"
 #include "vellum/svg/path_data.h"
@@ -256,9 +260,12 @@ struct ViewBox {
 };
 
 struct PaintValue {
-    enum class Kind { kNone, kColor, kCurrentColor };
+    // kServer: a url() to a paint server (paint_server.h).
+    enum class Kind { kNone, kColor, kCurrentColor, kServer };
     Kind kind = Kind::kNone;
-    Color color;
+    Color color;  // kColor; for kServer the fallback colour when `fallback` is kColor.
+    const xmlNode* server = nullptr;
+    Kind fallback = Kind::kNone;  // kServer: what paints when the server cannot.
 };
 
 // The computed style of an element. The inherited properties come first; opacity and display
@@ -277,13 +284,21 @@ struct ComputedStyle {
     Length dash_offset;
     Color color = Color::black();
     bool visible = true;
-    // The computed font size in user units, for em and ex. Default: 16 (CSS "medium").
-    double font_size = 16.0;
+    // The computed font size in user units, for em and ex. Default: 12, resvg's medium (its
+    // Options::font_size), which the conformance references are rendered with; CSS says 16.
+    double font_size = 12.0;
     // Not inherited.
     float opacity = 1.0f;
     bool display_none = false;
     // Only read on viewports (nested svg, symbol); their default is hidden.
     bool overflow_visible = false;
+    // clip-rule is inherited (read in clip mode, masking.h); clip-path and mask are not: the
+    // referenced ids, "" for none.
+    FillRule clip_rule = FillRule::kNonZero;
+    // image-rendering (inherited): optimizeSpeed and pixelated sample nearest.
+    ImageFilter image_filter = ImageFilter::kBilinear;
+    std::string clip_path;
+    std::string mask;
     // font-family, font-weight, text-anchor, ... (text.h); inherited.
     detail::TextStyle text;
 };
@@ -316,7 +331,12 @@ class Builder {
                      std::to_string(kMaxElements) + " elements (limit)";
         }
         if (!fatal_) analyze(xmlDocGetRootElement(doc), 0);
+        // An SVG image's document is built from as deep as its <image> element (image.h), so
+        // build_element's nesting limit bounds the stack across documents too.
+        depth_ = detail::image_base_depth();
         index_rules();
+        if (!fatal_) masking_.drop_recursive_links(xmlDocGetRootElement(doc));
+        if (!fatal_) paint_servers_.drop_recursive_patterns(xmlDocGetRootElement(doc));
     }
 
     Result<SvgDocument> build() {
@@ -328,6 +348,19 @@ class Builder {
                               format_pos(pos) + ": the root element is not an SVG <svg>");
         }
         SvgDocument out;
+        // A top-level document (not an SVG image's) starts and ends with no cached images
+        // (image.h), so none outlive it.
+        struct ImageStateGuard {
+            bool top = detail::image_base_depth() == 0;
+            ImageStateGuard() {
+                if (top) detail::reset_image_state();
+            }
+            ~ImageStateGuard() {
+                if (top) detail::reset_image_state();
+            }
+            ImageStateGuard(const ImageStateGuard&) = delete;
+            ImageStateGuard& operator=(const ImageStateGuard&) = delete;
+        } image_state;
         ComputedStyle style;
         compute_style(root, ComputedStyle{}, style);
 
@@ -349,6 +382,12 @@ class Builder {
                 return base * len->value / 100.0;
             }
             const double px = detail::resolve_length(*len, axis, abs_context);
+            // Past float range the scene's size would be infinite (found by svg_fuzzer:
+            // height="601e38"): an invalid value, ignored as SVG says.
+            if (!(px <= static_cast<double>(std::numeric_limits<float>::max()))) {
+                warn(root, name, "invalid " + std::string(name) + " '" + *v + "' (too large)");
+                return std::nullopt;
+            }
             if (!(px > 0.0)) {
                 non_positive_size_ = true;
                 warn(root, name,
@@ -385,6 +424,8 @@ class Builder {
         }
         root_group.opacity = style.opacity;
         if (conditions_pass(root)) build_children(root, style, root_group.children);
+        // clip-path and mask on the root apply in its user space, where the children are.
+        masking_.apply(root, style.clip_path, style.mask, Transform(), root_group.children, 0);
         if (fatal_) return make_error(ErrorCode::kLimit, *fatal_);
 
         if (!width || !height) {
@@ -632,33 +673,24 @@ class Builder {
         const std::string_view t = trim(text);
         if (t == "none") return PaintValue{};
         if (t == "currentColor") return PaintValue{PaintValue::Kind::kCurrentColor, {}};
-        if (t.substr(0, 4) == "url(") {
-            const std::size_t close = t.find(')');
-            if (close == std::string_view::npos) return std::nullopt;
-            std::string_view ref = trim(t.substr(4, close - 4));
-            if (ref.size() >= 2 && (ref.front() == '"' || ref.front() == '\'') &&
-                ref.back() == ref.front()) {
-                ref = ref.substr(1, ref.size() - 2);
+        if (const std::optional<detail::PaintReference> ref = detail::parse_paint_reference(t)) {
+            // SVG 2 §13.2: a missing element paints the fallback, else none; an element that
+            // is not a paint server paints none; so does a pattern reference usvg's recursion
+            // repair dropped (paint_server.h).
+            std::optional<PaintValue> fb;
+            if (!ref->fallback.empty()) fb = parse_paint(n, name, ref->fallback);
+            const auto target = ids_.find(ref->id);
+            if (target == ids_.end()) {
+                warn(n, name, "paint server '#" + ref->id + "' is missing");
+                return fb && fb->kind != PaintValue::Kind::kServer ? *fb : PaintValue{};
             }
-            const std::string_view fallback = trim(t.substr(close + 1));
-            const bool has_target =
-                ref.size() > 1 && ref.front() == '#' && ids_.count(std::string(ref.substr(1)));
-            if (!fallback.empty()) {
-                if (has_target) {
-                    // TODO(#4): gradients and patterns; render the fallback until then.
-                    warn(n, name,
-                         "paint server '" + std::string(ref) +
-                             "' is not supported yet; using the fallback");
-                }
-                const std::optional<PaintValue> fb = parse_paint(n, name, fallback);
-                return fb ? fb : PaintValue{};
+            if (!detail::PaintServers::is_paint_server(target->second) ||
+                paint_servers_.dropped(n, name)) {
+                return PaintValue{};
             }
-            if (has_target) {
-                // TODO(#4): gradients and patterns. A reference to a non-paint-server element
-                // draws nothing either (SVG 2 §13.2).
-                warn(n, name, "paint server '" + std::string(ref) + "' is not supported yet");
-            }
-            return PaintValue{};
+            PaintValue v{PaintValue::Kind::kServer, fb ? fb->color : Color{}, target->second};
+            if (fb && fb->kind != PaintValue::Kind::kServer) v.fallback = fb->kind;
+            return v;
         }
         if (const std::optional<Color> c = detail::parse_color(t)) {
             return PaintValue{PaintValue::Kind::kColor, *c};
@@ -818,23 +850,56 @@ class Builder {
             }
         } else if (detail::is_text_property(name)) {
             if (!detail::apply_text_property(name, value, parent.text, style.text)) invalid();
-        } else if (name == "clip-path" || name == "mask" || name == "filter" ||
-                   name == "marker-start" || name == "marker-mid" || name == "marker-end" ||
-                   name == "marker") {
+        } else if (name == "clip-path" || name == "mask") {
+            // References resolve when the element is built (masking.cpp).
+            std::string& target = name == "clip-path" ? style.clip_path : style.mask;
+            if (std::optional<std::string> id = detail::parse_func_iri(value)) {
+                target = std::move(*id);
+            } else if (!inherit) {
+                invalid();
+            }
+        } else if (name == "image-rendering") {
+            if (inherit) {
+                style.image_filter = parent.image_filter;
+            } else if (value == "optimizeSpeed" || value == "pixelated" || value == "crisp-edges") {
+                style.image_filter = ImageFilter::kNearest;
+            } else if (value == "optimizeQuality" || value == "smooth" || value == "high-quality") {
+                style.image_filter = ImageFilter::kSmooth;
+            } else if (value == "auto") {
+                style.image_filter = ImageFilter::kBilinear;
+            } else {
+                invalid();
+            }
+        } else if (name == "clip-rule") {
+            if (inherit) {
+                style.clip_rule = parent.clip_rule;
+            } else if (value == "nonzero") {
+                style.clip_rule = FillRule::kNonZero;
+            } else if (value == "evenodd") {
+                style.clip_rule = FillRule::kEvenOdd;
+            } else {
+                invalid();
+            }
+        } else if (name == "filter" || name == "marker-start" || name == "marker-mid" ||
+                   name == "marker-end" || name == "marker") {
             if (value != "none") warn(n, name, name + " is not supported yet");
         }
     }
 
-    // A font-size value in user units: keywords (CSS Fonts 3 §3.5 at medium = 16 px, larger and
-    // smaller as a 1.2 ratio), lengths, and em, ex and % of the parent's size.
+    // A font-size value in user units: keywords, lengths, and em, ex and % of the parent's size.
+    // Keywords follow resvg rather than CSS Fonts 3 §3.5 (medium = 16 px): medium = 12 px and
+    // each step a factor of 1.2 (xx-small = 12 / 1.2³ … xx-large = 12 · 1.2³), as resvg's
+    // references (text/font-size/named-value) are drawn; larger and smaller are × and ÷ 1.2.
+    // xxx-large, which resvg lacks, is CSS's 3 × medium.
     std::optional<double> parse_font_size(std::string_view value, double parent_size) const {
         struct Keyword {
             std::string_view name;
             double px;
         };
         static constexpr Keyword kKeywords[] = {
-            {"xx-small", 9.0}, {"x-small", 10.0}, {"small", 13.0},    {"medium", 16.0},
-            {"large", 18.0},   {"x-large", 24.0}, {"xx-large", 32.0}, {"xxx-large", 48.0},
+            {"xx-small", 12.0 / 1.728}, {"x-small", 12.0 / 1.44}, {"small", 12.0 / 1.2},
+            {"medium", 12.0},           {"large", 12.0 * 1.2},    {"x-large", 12.0 * 1.44},
+            {"xx-large", 12.0 * 1.728}, {"xxx-large", 36.0},
         };
         for (const Keyword& k : kKeywords) {
             if (value == k.name) return k.px;
@@ -884,6 +949,8 @@ class Builder {
         style.opacity = 1.0f;
         style.display_none = false;
         style.overflow_visible = false;
+        style.clip_path.clear();
+        style.mask.clear();
         std::vector<const detail::CssRule*> matched;
         if (!css_rules_.empty()) {
             const XmlElement e(n);
@@ -950,6 +1017,8 @@ class Builder {
             "display",
             "visibility",
             "clip-path",
+            "clip-rule",
+            "image-rendering",
             "mask",
             "filter",
             "marker-start",
@@ -1099,18 +1168,28 @@ class Builder {
         };
         if (std::find(std::begin(kSilent), std::end(kSilent), name) != std::end(kSilent)) {
             // Not rendered directly (defs' children are templates, symbols render through
-            // use; the rest are resources or metadata). TODO(#4, #6): paint servers, clips,
-            // masks.
+            // use; the rest are resources or metadata: paint servers are built where they
+            // are referenced, paint_server.h).
             return;
         }
         if (!conditions_pass(n)) return;  // SVG 2 §5.8.2: not rendered, like display none.
+        if (clip_mode_ && !is_clip_child(n)) return;  // CSS Masking 1 §6.1's content model.
         ComputedStyle style;
         compute_style(n, parent_style, style);
         if (style.display_none) return;
+        if (clip_mode_) to_clip_style(style);
         // Lengths of this element resolve against its own font size.
         const double saved_font_size = context_.font_size;
         context_.font_size = style.font_size;
+        const std::size_t first = out.size();
         build_styled_element(n, name, style, out);
+        if (!style.clip_path.empty() || !style.mask.empty()) {
+            Transform to_parent;
+            if (const std::optional<std::string> t = attribute(n, "transform")) {
+                to_parent = parse_transform_attr(n, *t);
+            }
+            masking_.apply(n, style.clip_path, style.mask, to_parent, out, first);
+        }
         context_.font_size = saved_font_size;
     }
 
@@ -1157,6 +1236,10 @@ class Builder {
         }
         if (name == "text") {
             build_text(n, style, transform, out);
+            return;
+        }
+        if (name == "image") {
+            build_image(n, style, transform, out);
             return;
         }
         build_shape(n, name, style, transform, out);
@@ -1258,30 +1341,77 @@ class Builder {
                 b.warn(e, attr, std::move(message));
             }
         } host(*this, style);
-        std::vector<detail::TextRun> runs =
+        std::vector<detail::LaidOutText> runs =
             detail::layout_text_element(n, 0, host, *options_.fonts);
         Group g;
         g.transform = transform;
         g.opacity = style.opacity;
         const double saved_font_size = context_.font_size;
-        for (detail::TextRun& run : runs) {
-            const ComputedStyle& s = host.styles[run.style];
+        // objectBoundingBox paints on text use the whole element's glyph box (paint_box_).
+        const std::optional<Rect> saved_box = paint_box_;
+        paint_box_ = Rect::empty();
+        for (const detail::LaidOutText& laid : runs) {
+            paint_box_ = paint_box_->joined(laid.box);  // the line boxes (text.h)
+        }
+        for (detail::LaidOutText& laid : runs) {
+            const ComputedStyle& s = host.styles[laid.style];
             context_.font_size = s.font_size;  // For em stroke widths and dashes.
-            std::optional<Shape> shape = make_shape(std::move(run.path), s, true);
+            // Fill and stroke as for a shape of the outline (its bbox for objectBoundingBox).
+            std::optional<Shape> shape = make_shape(*laid.run.outline, s, true);
             if (!shape) continue;
             // A tspan's own opacity (SVG 2) is ignored, as resvg's text/tspan/with-opacity
             // reference shows; the text element's opacity is on the group.
-            g.children.push_back(Node{std::move(*shape)});
+            laid.run.outline = shape->path;
+            laid.run.fill = std::move(shape->fill);
+            laid.run.stroke = std::move(shape->stroke);
+            g.children.push_back(Node{std::move(laid.run)});
         }
         context_.font_size = saved_font_size;
+        paint_box_ = saved_box;
         if (!g.children.empty()) out.push_back(Node{std::move(g)});
+    }
+
+    // <image> (image.cpp): the data or file placed in a group with the element's transform
+    // and opacity. Anything that cannot be loaded draws nothing, with a diagnostic.
+    [[gnu::noinline]] void build_image(const xmlNode* n, const ComputedStyle& style,
+                                       const Transform& transform, std::vector<Node>& out) {
+        if (!style.visible) return;
+        const std::optional<std::string> href = href_attribute(n);
+        if (!href) return;
+        SvgOptions nested = options_;
+        nested.filename = format_pos(element_pos(n)) + ": image";
+        const int saved_base = detail::image_base_depth();
+        detail::image_base_depth() = depth_;
+        Result<detail::ImageContent> content = detail::load_image(*href, nested);
+        detail::image_base_depth() = saved_base;
+        if (!content) {
+            warn(n, "href", "image not rendered: " + content.error().message);
+            return;
+        }
+        detail::ImagePlacement place;
+        place.x = length_attr(n, "x", LengthAxis::kX, 0.0);
+        place.y = length_attr(n, "y", LengthAxis::kY, 0.0);
+        place.width = optional_length_attr(n, "width", LengthAxis::kX);
+        place.height = optional_length_attr(n, "height", LengthAxis::kY);
+        if (const std::optional<std::string> par = attribute(n, "preserveAspectRatio")) {
+            place.preserve_aspect_ratio = *par;
+        }
+        place.filter = style.image_filter;
+        std::optional<Node> node = detail::place_image(
+            *content, place, [&](std::string message) { warn(n, "preserveAspectRatio", message); });
+        if (!node) return;
+        Group g;
+        g.transform = transform;
+        g.opacity = style.opacity;
+        g.children.push_back(std::move(*node));
+        out.push_back(Node{std::move(g)});
     }
 
     // A viewport (nested svg, or a symbol or svg instanced by use): `content` holds the
     // children and the viewBox, `sized` is where x/y/width/height came from. SVG 2 §8.2.
-    void build_viewport(const xmlNode* sized, const xmlNode* content, const ComputedStyle& style,
-                        const Transform& transform, double x, double y, double w, double h,
-                        std::vector<Node>& out) {
+    void build_viewport([[maybe_unused]] const xmlNode* sized, const xmlNode* content,
+                        const ComputedStyle& style, const Transform& transform, double x, double y,
+                        double w, double h, std::vector<Node>& out) {
         // SVG 2 §8.2: a zero width or height disables rendering (negative is an error).
         if (!(w > 0.0) || !(h > 0.0)) return;
         const std::optional<ViewBox> vb = parse_view_box(content);
@@ -1290,10 +1420,14 @@ class Builder {
         if (vb) g.transform = g.transform * view_box_transform(*vb, content, w, h);
         g.opacity = style.opacity;
         if (!style.overflow_visible) {
-            // TODO(#6): the viewport clip needs clipping in the scene and the renderers.
-            warn(sized, "",
-                 "clipping to the <" + std::string(element_name(content)) +
-                     "> viewport is not supported yet; content is not clipped");
+            // The viewport clips (SVG 2 §8.2, overflow hidden): its rectangle, given in the
+            // coordinates outside the viewBox transform.
+            const Transform outside = transform * Transform::translate(x, y);
+            if (const std::optional<Transform> back = g.transform.inverted()) {
+                g.clip = detail::Masking::rect_clip(
+                    Rect::from_xywh(0.0f, 0.0f, static_cast<float>(w), static_cast<float>(h)),
+                    *back * outside);
+            }
         }
         const LengthContext saved = context_;
         context_.viewport_width = vb ? vb->width : w;
@@ -1444,8 +1578,19 @@ class Builder {
         return b.finish();
     }
 
-    std::optional<Paint> resolve_paint(const PaintValue& v, const ComputedStyle& style) const {
+    // `bbox`: the painted element's fill bounds, for objectBoundingBox paint servers.
+    std::optional<Paint> resolve_paint(const PaintValue& v, const ComputedStyle& style,
+                                       const Rect& bbox) {
         switch (v.kind) {
+            case PaintValue::Kind::kServer: {
+                std::optional<Paint> fallback;
+                if (v.fallback == PaintValue::Kind::kColor) {
+                    fallback = SolidPaint{v.color};
+                } else if (v.fallback == PaintValue::Kind::kCurrentColor) {
+                    fallback = SolidPaint{style.color};
+                }
+                return paint_servers_.resolve(v.server, bbox, fallback);
+            }
             case PaintValue::Kind::kNone:
                 return std::nullopt;
             case PaintValue::Kind::kColor:
@@ -1458,14 +1603,16 @@ class Builder {
 
     std::optional<Shape> make_shape(Path path, const ComputedStyle& style, bool fill_allowed) {
         Shape shape;
+        // SVG's bounding box: the fill geometry; a text element's whole box (paint_box_).
+        const Rect bbox = paint_box_ ? *paint_box_ : path.tight_bounds();
         if (fill_allowed) {
-            if (std::optional<Paint> p = resolve_paint(style.fill, style)) {
+            if (std::optional<Paint> p = resolve_paint(style.fill, style, bbox)) {
                 shape.fill = FillStyle{std::move(*p), style.fill_rule, style.fill_opacity};
             }
         }
         const double width =
             detail::resolve_length(style.stroke_width, LengthAxis::kOther, context_);
-        if (std::optional<Paint> p = resolve_paint(style.stroke, style); p && width > 0.0) {
+        if (std::optional<Paint> p = resolve_paint(style.stroke, style, bbox); p && width > 0.0) {
             StrokeFill stroke;
             stroke.paint = std::move(*p);
             stroke.opacity = style.stroke_opacity;
@@ -1503,6 +1650,11 @@ class Builder {
                 Rect b = s->path->tight_bounds();
                 if (s->stroke) b = b.outset(s->stroke->style.width / 2.0f);
                 r = r.joined(t.map_rect(b));
+            } else if (const TextRun* run = std::get_if<TextRun>(&child.item)) {
+                if (run->outline == nullptr) continue;
+                Rect b = run->outline->tight_bounds();
+                if (run->stroke) b = b.outset(run->stroke->style.width / 2.0f);
+                r = r.joined(t.map_rect(b));
             }
         }
         return r;
@@ -1524,6 +1676,178 @@ class Builder {
     std::size_t built_elements_ = 0;
     int depth_ = 0;
     bool non_positive_size_ = false;
+
+    // ------------------------------------------------------------------ clipping and masking
+
+    // Shapes, text, and use of them: what a clipPath may hold (CSS Masking 1 §6.1).
+    static bool is_clip_shape(std::string_view name) {
+        static constexpr std::string_view kAllowed[] = {"rect",     "circle",  "ellipse", "line",
+                                                        "polyline", "polygon", "path",    "text"};
+        return std::find(std::begin(kAllowed), std::end(kAllowed), name) != std::end(kAllowed);
+    }
+    bool is_clip_child(const xmlNode* n) const {
+        const std::string_view name = element_name(n);
+        if (name != "use") return is_clip_shape(name);
+        const xmlNode* target = use_target(n);
+        return target != nullptr && is_clip_shape(element_name(target));
+    }
+    // Clip content is opaque black with clip-rule, without strokes or opacity (clip mode);
+    // masks inside it do nothing (resvg's clipPath/mask-has-no-effect).
+    static void to_clip_style(ComputedStyle& s) {
+        s.fill = PaintValue{PaintValue::Kind::kColor, Color::black()};
+        s.fill_opacity = 1.0f;
+        s.fill_rule = s.clip_rule;
+        s.stroke = PaintValue{};
+        s.opacity = 1.0f;
+        s.mask.clear();
+    }
+    // The computed style of `n` from the root down (for resource content, which inherits from
+    // the resource's ancestors, not from the referencing element).
+    ComputedStyle style_chain(const xmlNode* n) {
+        std::vector<const xmlNode*> chain;
+        for (const xmlNode* p = n; p != nullptr && p->type == XML_ELEMENT_NODE; p = p->parent) {
+            chain.push_back(p);
+        }
+        ComputedStyle style;
+        for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+            ComputedStyle child;
+            compute_style(*it, style, child);
+            style = std::move(child);
+        }
+        return style;
+    }
+    // A property as written on `n`: the presentation attribute, then its `style` declaration.
+    std::optional<std::string> declared(const xmlNode* n, std::string_view name) const {
+        std::optional<std::string> value = attribute(n, name);
+        if (const std::optional<std::string> st = attribute(n, "style")) {
+            for (const detail::Declaration& d : detail::parse_declarations(*st)) {
+                if (d.name == name) value = d.value;
+            }
+        }
+        return value;
+    }
+
+    struct MaskingHostImpl final : detail::MaskingHost {
+        Builder& b;
+        explicit MaskingHostImpl(Builder& builder) : b(builder) {}
+        const xmlNode* element_by_id(std::string_view id) override {
+            const auto it = b.ids_.find(std::string(id));
+            return it == b.ids_.end() ? nullptr : it->second;
+        }
+        std::string declared_link(const xmlNode* n, detail::MaskLink link) override {
+            const std::optional<std::string> v =
+                b.declared(n, link == detail::MaskLink::kClipPath ? "clip-path" : "mask");
+            if (!v) return {};
+            return detail::parse_func_iri(*v).value_or(std::string());
+        }
+        void build_resource_children(const xmlNode* resource, bool clip,
+                                     std::vector<Node>& out) override {
+            const ComputedStyle style = b.style_chain(resource);
+            const bool saved = b.clip_mode_;
+            b.clip_mode_ = clip;
+            b.build_children(resource, style, out);
+            b.clip_mode_ = saved;
+        }
+        Transform transform_attr(const xmlNode* n) override {
+            const std::optional<std::string> t = attribute(n, "transform");
+            return t ? b.parse_transform_attr(n, *t) : Transform();
+        }
+        double user_length(const xmlNode* n, std::string_view name, LengthAxis axis,
+                           double fallback) override {
+            return b.length_attr(n, name, axis, fallback);
+        }
+        std::pair<double, double> viewport_size() override {
+            return {b.context_.viewport_width, b.context_.viewport_height};
+        }
+        std::optional<std::string> property(const xmlNode* n, std::string_view name) override {
+            return b.declared(n, name);
+        }
+        void warn(const xmlNode* n, std::string_view attr, std::string message) override {
+            b.warn(n, attr, std::move(message));
+        }
+    };
+    MaskingHostImpl masking_host_{*this};
+    detail::Masking masking_{masking_host_};
+    // Building clipPath content (to_clip_style, is_clip_child).
+    bool clip_mode_ = false;
+    // ------------------------------------------------------------------ paint servers
+
+    // The cascaded value of a property ComputedStyle does not carry (stop-color,
+    // stop-opacity): presentation attribute, sheet and `style` declarations, !important last.
+    std::optional<std::string> cascaded(const xmlNode* n, std::string_view name) const {
+        std::optional<std::string> normal = attribute(n, name);
+        std::optional<std::string> important;
+        if (!css_rules_.empty()) {
+            const XmlElement e(n);
+            std::vector<const detail::CssRule*> matched;
+            for (const std::size_t i : candidate_rules(n)) {
+                if (detail::selector_matches(css_rules_[i].selector, e)) {
+                    matched.push_back(&css_rules_[i]);
+                }
+            }
+            std::stable_sort(matched.begin(), matched.end(), [](const auto* a, const auto* b) {
+                if (a->selector.specificity != b->selector.specificity) {
+                    return a->selector.specificity < b->selector.specificity;
+                }
+                return a->order < b->order;
+            });
+            for (const detail::CssRule* r : matched) {
+                for (const detail::Declaration& d : r->declarations) {
+                    if (d.name == name) (d.important ? important : normal) = d.value;
+                }
+            }
+        }
+        if (const std::optional<std::string> st = attribute(n, "style")) {
+            for (const detail::Declaration& d : detail::parse_declarations(*st)) {
+                if (d.name == name) (d.important ? important : normal) = d.value;
+            }
+        }
+        return important ? important : normal;
+    }
+
+    struct PaintHostImpl final : detail::PaintServerHost {
+        Builder& b;
+        explicit PaintHostImpl(Builder& builder) : b(builder) {}
+        const xmlNode* element_by_id(std::string_view id) override {
+            const auto it = b.ids_.find(std::string(id));
+            return it == b.ids_.end() ? nullptr : it->second;
+        }
+        std::optional<std::string> property(const xmlNode* n, std::string_view name) override {
+            return b.cascaded(n, name);
+        }
+        Color current_color(const xmlNode* n) override { return b.style_chain(n).color; }
+        std::optional<Transform> transform_attr(const xmlNode* n, std::string_view name) override {
+            const std::optional<std::string> t = attribute(n, name);
+            if (!t) return std::nullopt;
+            return b.parse_transform_attr(n, *t);
+        }
+        LengthContext length_context() override { return b.context_; }
+        std::optional<Transform> view_box(const xmlNode* n, const xmlNode* aspect, double width,
+                                          double height) override {
+            const std::optional<ViewBox> vb = b.parse_view_box(n);
+            if (!vb) return std::nullopt;
+            return b.view_box_transform(*vb, aspect, width, height);
+        }
+        void build_pattern_children(const xmlNode* pattern, std::vector<Node>& out) override {
+            // Pattern content has its own boxes and is never clip content.
+            const ComputedStyle style = b.style_chain(pattern);
+            const bool saved_clip = b.clip_mode_;
+            const std::optional<Rect> saved_box = b.paint_box_;
+            b.clip_mode_ = false;
+            b.paint_box_.reset();
+            b.build_children(pattern, style, out);
+            b.clip_mode_ = saved_clip;
+            b.paint_box_ = saved_box;
+        }
+        void warn(const xmlNode* n, std::string_view attr, std::string message) override {
+            b.warn(n, attr, std::move(message));
+        }
+    };
+    PaintHostImpl paint_host_{*this};
+    detail::PaintServers paint_servers_{paint_host_};
+    // A text element's bounding box while its runs are made (objectBoundingBox paint units
+    // refer to the whole element, SVG 2 §8.10).
+    std::optional<Rect> paint_box_;
 };
 
 }  // namespace
@@ -1583,6 +1907,9 @@ Result<SvgDocument> load_svg(const std::string& path, SvgOptions options) {
         text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
         if (in.bad()) return make_error(ErrorCode::kIo, path + ": read failed");
         if (options.filename == SvgOptions{}.filename) options.filename = path;
+        if (options.base_dir.empty()) {
+            options.base_dir = std::filesystem::path(path).parent_path().string();
+        }
     }
     return parse_svg(text, options);
 }

@@ -268,6 +268,7 @@ struct PlacedGlyph {
     double rotate_deg = 0.0;
     std::size_t run = 0;    // Index into the output runs.
     std::size_t chunk = 0;  // Index into the chunk shifts.
+    double advance = 0.0;   // Horizontal pen advance, for the line box.
 };
 
 // Replays `glyph` mapped by `t` into `b`.
@@ -406,12 +407,12 @@ ResolvedTextStyle resolve_text_style(const TextStyle& style, double font_size,
     return r;
 }
 
-std::vector<TextRun> layout_text_element(const xmlNode* n, std::size_t style, TextHost& host,
-                                         text::FontDatabase& fonts) {
+std::vector<LaidOutText> layout_text_element(const xmlNode* n, std::size_t style, TextHost& host,
+                                             text::FontDatabase& fonts) {
     Collector collector(host);
     collector.collect(n, style);
     const std::vector<CharInfo> chars = collector.finish();
-    std::vector<TextRun> out;
+    std::vector<LaidOutText> out;
     if (chars.empty()) return out;
 
     std::vector<PlacedGlyph> glyphs;
@@ -503,7 +504,7 @@ std::vector<TextRun> layout_text_element(const xmlNode* n, std::size_t style, Te
                 glyphs.push_back(PlacedGlyph{run.fonts[g.font], g.glyph_id, run.size_px,
                                              pen_x + double{g.offset.x}, pen_y + double{g.offset.y},
                                              chars[k].rotate.value_or(0.0), run_for(chars[k].style),
-                                             chunk_shift.size()});
+                                             chunk_shift.size(), double{g.advance.x}});
             } else if (g.glyph_id == 0 && !warned_missing) {
                 host.warn(n, "", "a character of the text has no glyph in any font");
                 warned_missing = true;
@@ -518,10 +519,19 @@ std::vector<TextRun> layout_text_element(const xmlNode* n, std::size_t style, Te
 
     std::vector<PathBuilder> builders(run_styles.size());
     std::vector<bool> used(run_styles.size(), false);
+    std::vector<vellum::TextRun> runs(run_styles.size());
+    std::vector<Rect> boxes(run_styles.size(), Rect::empty());
     for (const PlacedGlyph& g : glyphs) {
+        const double x = g.x + chunk_shift[g.chunk];
+        // The glyph's cell of the line box: its advance wide, ascent to descent tall (spaces
+        // included), as resvg's text bounding box (text/text/real-text-height).
+        const text::FontMetrics m = g.font->metrics(g.size_px);
+        const double x1 = x + std::max(g.advance, 0.0);
+        boxes[g.run] = boxes[g.run].joined(Rect::from_ltrb(
+            static_cast<float>(x), static_cast<float>(g.y - double{m.ascent_px}),
+            static_cast<float>(x1), static_cast<float>(g.y + double{m.descent_px})));
         const std::optional<Path> outline = text::glyph_outline(*g.font, g.glyph_id, g.size_px);
         if (!outline) continue;
-        const double x = g.x + chunk_shift[g.chunk];
         Transform t = Transform::translate(x, g.y);
         if (g.rotate_deg != 0.0) {
             // rotate turns the glyph about its origin (SVG 2 §11.5.1), clockwise with y down.
@@ -529,11 +539,22 @@ std::vector<TextRun> layout_text_element(const xmlNode* n, std::size_t style, Te
         }
         append_path(builders[g.run], *outline, t);
         used[g.run] = true;
+        // The same glyph for renderers that draw glyphs rather than outlines (atlas text,
+        // cairo_show_glyphs); the outline above stays the outline mode's path, as before.
+        vellum::TextRun& r = runs[g.run];
+        r.size_px = g.size_px;
+        std::size_t font = 0;
+        while (font < r.fonts.size() && r.fonts[font] != g.font) ++font;
+        if (font == r.fonts.size()) r.fonts.push_back(g.font);
+        r.glyphs.push_back(TextGlyph{g.glyph_id, static_cast<std::uint16_t>(font),
+                                     Point{static_cast<float>(x), static_cast<float>(g.y)},
+                                     static_cast<float>(g.rotate_deg)});
     }
     for (std::size_t r = 0; r < builders.size(); ++r) {
         if (!used[r]) continue;
         if (std::optional<Path> p = builders[r].finish()) {
-            out.push_back(TextRun{std::move(*p), run_styles[r]});
+            runs[r].outline = std::make_shared<const Path>(std::move(*p));
+            out.push_back(LaidOutText{std::move(runs[r]), run_styles[r], boxes[r]});
         }
     }
     return out;

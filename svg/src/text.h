@@ -1,9 +1,9 @@
 #pragma once
 
-// SVG text as glyph outlines (issue #5, "outline text" mode): the inherited font properties,
-// character data with xml:space, x/y/dx/dy/rotate lists, text chunks with text-anchor, and
-// the layout that turns them into one path per (chunk, style run). Private to svg/; svg.cpp
-// dispatches <text> here through TextHost, which owns the style cascade and the shapes.
+// SVG text (issue #5): the inherited font properties, character data with xml:space,
+// x/y/dx/dy/rotate lists, text chunks with text-anchor, and the layout that turns them into
+// one scene TextRun (placed glyphs plus their outline path) per style run. Private to svg/;
+// svg.cpp dispatches <text> here through TextHost, which owns the style cascade and the paint.
 
 #include <libxml/tree.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "style.h"
+#include "vellum/scene/scene.h"
 #include "vellum/text/font_database.h"
 #include "vellum/vector/path.h"
 
@@ -79,17 +80,21 @@ class TextHost {
     virtual void warn(const xmlNode* n, std::string_view attr, std::string message) = 0;
 };
 
-/// One laid-out piece of text: the glyph outlines of a style run within one text chunk, in
-/// the text element's user space, to be filled and stroked with style `style`.
-struct TextRun {
-    Path path;
+/// One laid-out piece of text: the glyphs of a style run, in the text element's user space,
+/// to be filled and stroked with style `style`. `run` has fonts, glyphs, size and `outline`
+/// (the glyph outlines as the outline mode draws them) set; fill and stroke are the caller's.
+struct LaidOutText {
+    vellum::TextRun run;
     std::size_t style = 0;
+    /// The run's line box: each glyph's advance × (ascent + descent) around its baseline, in
+    /// the text element's user space, SVG's text bounding box (for objectBoundingBox).
+    Rect box;
 };
 
 /// Lays out the <text> element `n` whose own style was stored as `style` (SVG 2 §11): reads
 /// its character data and tspans, shapes each style run with `fonts` and returns the runs that
 /// have outlines. Characters no font has draw nothing (with a diagnostic).
-std::vector<TextRun> layout_text_element(const xmlNode* n, std::size_t style, TextHost& host,
-                                         text::FontDatabase& fonts);
+std::vector<LaidOutText> layout_text_element(const xmlNode* n, std::size_t style, TextHost& host,
+                                             text::FontDatabase& fonts);
 
 }  // namespace vellum::detail

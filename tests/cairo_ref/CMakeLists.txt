@@ -1,5 +1,13 @@
 vellum_test(cairo_ref_tests
     SOURCES
         cairo_renderer_test.cpp
+        cairo_mask_test.cpp
     DEPS vellum::cairo_ref vellum::image
+    LABEL cairo_ref)
+
+# Paints (issue #4): probes of the Cairo mapping and its premultiplied-stop emulation.
+vellum_test(cairo_paint_tests
+    SOURCES
+        cairo_paint_test.cpp
+    DEPS vellum::cairo_ref_internal vellum::image
     LABEL cairo_ref)

@@ -88,6 +88,7 @@ TEST_F(Cli, BadUsageExitsTwo) {
          {"", "frobnicate", "render", "render in.svg", "render in.svg -o x.png --backend vulkan",
           "render in.svg -o x.png --width 10 --zoom 2", "render in.svg -o x.png --width -3",
           "render in.svg -o x.png --bogus", "render in.svg -o x.png --background notacolour",
+          "render in.svg -o x.png --text-mode glyphs", "render in.svg -o x.png --text-mode",
           "compare a.png"}) {
         const RunResult r = run(args);
         EXPECT_EQ(r.exit_code, 2) << args;
@@ -222,6 +223,18 @@ TEST_F(Cli, FontFlagsAreAccepted) {
             "--fantasy-family 'Sedgwick Ave Display' --monospace-family "
             "'Noto Mono'");
     EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(Cli, TextModesAreAccepted) {
+    for (const char* backend : {"gl", "cairo"}) {
+        for (const char* mode : {"auto", "outline", "atlas"}) {
+            const fs::path png = dir_ / "out.png";
+            const RunResult r =
+                run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(png.string()) +
+                    " --backend " + backend + " --text-mode " + mode);
+            EXPECT_EQ(r.exit_code, 0) << backend << " " << mode << ": " << r.err;
+        }
+    }
 }
 
 TEST_F(Cli, CompareReportsStats) {

@@ -5,3 +5,26 @@ vellum_test(gl_backend_tests
     DEPS vellum::gl_backend vellum::gl_backend_internal vellum::cairo_ref vellum::image
          vellum::vector
     LABEL gl_backend)
+
+# Paints (issue #4): gradients, images and pattern tiles against CPU references.
+vellum_test(gl_paint_tests
+    SOURCES
+        gl_paint_test.cpp
+    DEPS vellum::gl_backend vellum::gl_backend_internal vellum::cairo_ref vellum::image
+         vellum::vector
+    LABEL gl_backend)
+
+# Atlas and outline text against cairo_show_glyphs / cairo_glyph_path (issue #5).
+vellum_test(gl_text_tests
+    SOURCES
+        gl_text_test.cpp
+    DEPS vellum::gl_backend vellum::gl_backend_internal vellum::cairo_ref vellum::image
+         vellum::text
+    LABEL gl_backend)
+
+# Clips and masks (issue #6) against Cairo, sharing tests/cairo_ref/mask_scenes.h.
+vellum_test(gl_mask_tests
+    SOURCES
+        gl_mask_test.cpp
+    DEPS vellum::gl_backend vellum::cairo_ref vellum::image vellum::vector
+    LABEL gl_backend)

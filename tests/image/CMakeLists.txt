@@ -2,5 +2,6 @@ vellum_test(image_tests
     SOURCES
         png_test.cpp
         diff_test.cpp
+        jpeg_test.cpp
     DEPS vellum::image PNG::PNG
     LABEL image)

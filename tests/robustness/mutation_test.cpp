@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -54,6 +55,8 @@ std::string check_document(const std::string& doc, text::FontDatabase& fonts, in
     const Scene& scene = parsed.value().scene;
     // 64 px on the long side keeps thousands of renders cheap under ASan.
     const float longest = std::max(scene.width, scene.height);
+    // The parser keeps sizes finite; a non-finite one is a parser bug worth a report.
+    if (!std::isfinite(longest)) return "non-finite document size";
     const double scale = longest > 0.0f ? 64.0 / static_cast<double>(longest) : 1.0;
     RenderOptions render;
     render.width_px = std::clamp(static_cast<int>(static_cast<double>(scene.width) * scale), 1, 64);

@@ -29,9 +29,9 @@ void collect(const Group& g, const Transform& parent, float opacity, std::vector
     for (const Node& n : g.children) {
         if (const auto* s = std::get_if<Shape>(&n.item)) {
             out.push_back({s, t, opacity * g.opacity});
-        } else {
-            collect(std::get<Group>(n.item), t, opacity * g.opacity, out);
-        }
+        } else if (const auto* child = std::get_if<Group>(&n.item)) {
+            collect(*child, t, opacity * g.opacity, out);
+        }  // Canvas records no TextRun.
     }
 }
 

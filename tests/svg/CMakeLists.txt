@@ -6,3 +6,19 @@ vellum_test(svg_tests
         text_test.cpp
     DEPS vellum::svg_internal
     LABEL svg)
+
+# clipPath, mask, viewport clipping and image (issue #6), with Cairo probes.
+vellum_test(svg_masking_tests
+    SOURCES
+        masking_test.cpp
+    # masking.h and image.h name libxml2's node type.
+    DEPS vellum::svg_internal vellum::cairo_ref vellum::image PkgConfig::LIBXML2
+    LABEL svg)
+
+# Paint servers: gradients, patterns, href chains, fallbacks (issue #4).
+vellum_test(svg_paint_tests
+    SOURCES
+        paint_server_test.cpp
+    # paint_server.h names libxml2's node type.
+    DEPS vellum::svg_internal vellum::cairo_ref vellum::image PkgConfig::LIBXML2
+    LABEL svg)

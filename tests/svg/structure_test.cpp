@@ -36,9 +36,9 @@ void collect(const Group& g, const Transform& parent, std::vector<PlacedShape>& 
     for (const Node& n : g.children) {
         if (const Shape* s = std::get_if<Shape>(&n.item)) {
             out.push_back({s, t});
-        } else {
-            collect(std::get<Group>(n.item), t, out);
-        }
+        } else if (const Group* child = std::get_if<Group>(&n.item)) {
+            collect(*child, t, out);
+        }  // TextRuns are not shapes here.
     }
 }
 
@@ -174,7 +174,8 @@ TEST(SvgViewport, NestedSvgMapsItsViewBoxIntoItsRect) {
     EXPECT_NEAR(r.top, 20.0f, kEps);
     EXPECT_NEAR(r.right, 60.0f, kEps);  // 100% of the inner viewBox width 10, times 5.
     EXPECT_NEAR(r.bottom, 45.0f, kEps);
-    EXPECT_TRUE(has_diagnostic(d, "not clipped"));  // The viewport clip is not in the scene.
+    // The viewport clips now (a Mask on its group; tests/svg/masking_test.cpp probes it).
+    EXPECT_FALSE(has_diagnostic(d, "not clipped"));
 }
 
 TEST(SvgViewport, ZeroSizedNestedSvgDrawsNothing) {

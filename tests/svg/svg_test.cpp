@@ -172,7 +172,9 @@ const Shape* first_shape(const Group& g, Transform* to_shape = nullptr,
             if (to_shape) *to_shape = t;
             return s;
         }
-        if (const Shape* s = first_shape(std::get<Group>(n.item), to_shape, t)) return s;
+        const Group* child = std::get_if<Group>(&n.item);  // TextRuns are skipped
+        if (child == nullptr) continue;
+        if (const Shape* s = first_shape(*child, to_shape, t)) return s;
     }
     return nullptr;
 }

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +33,8 @@ text::FontDatabase dejavu_database() {
 
 struct PlacedShape {
     const Shape* shape;
-    Rect bounds;  // In document coordinates.
+    Rect bounds;                         // In document coordinates.
+    std::shared_ptr<const Shape> owner;  // For text: the TextRun's outline shape.
 };
 
 void collect(const Group& g, const Transform& to_doc, std::vector<PlacedShape>& out) {
@@ -40,7 +43,13 @@ void collect(const Group& g, const Transform& to_doc, std::vector<PlacedShape>& 
         if (const Group* cg = std::get_if<Group>(&n.item)) {
             collect(*cg, t, out);
         } else if (const Shape* s = std::get_if<Shape>(&n.item)) {
-            out.push_back({s, t.map_rect(s->path->tight_bounds())});
+            out.push_back({s, t.map_rect(s->path->tight_bounds()), nullptr});
+        } else if (const TextRun* r = std::get_if<TextRun>(&n.item)) {
+            // Text arrives as TextRuns; their outline shapes stand for them here.
+            if (std::optional<Shape> os = r->as_shape()) {
+                auto owned = std::make_shared<const Shape>(std::move(*os));
+                out.push_back({owned.get(), t.map_rect(owned->path->tight_bounds()), owned});
+            }
         }
     }
 }
@@ -173,6 +182,81 @@ TEST(SvgText, EmptyDatabaseIsADiagnosticNotACrash) {
     const Parsed p = parse("<text x='10' y='50'>Hello</text>", &db);
     EXPECT_TRUE(p.shapes.empty());
     EXPECT_FALSE(p.diagnostics.empty());
+}
+
+// The first TextRun of the document and its group's transform.
+const TextRun* first_run(const Group& g) {
+    for (const Node& n : g.children) {
+        if (const auto* r = std::get_if<TextRun>(&n.item)) return r;
+        if (const auto* child = std::get_if<Group>(&n.item)) {
+            if (const TextRun* r = first_run(*child)) return r;
+        }
+    }
+    return nullptr;
+}
+
+TEST(SvgText, TextBecomesTextRunsWithGlyphsAndOutlines) {
+    REQUIRE_DEJAVU();
+    text::FontDatabase db = dejavu_database();
+    const Parsed p = parse("<text x='10' y='50' fill='red' stroke='blue'>Hello</text>", &db);
+    const TextRun* run = first_run(p.doc.scene.root);
+    ASSERT_NE(run, nullptr);
+    EXPECT_EQ(run->glyphs.size(), 5u);
+    EXPECT_FLOAT_EQ(run->size_px, 20.0f);
+    ASSERT_FALSE(run->fonts.empty());
+    EXPECT_EQ(run->fonts[0]->family(), "DejaVu Sans");
+    EXPECT_NEAR(run->glyphs[0].position.x, 10.0f, 1e-4f);
+    EXPECT_NEAR(run->glyphs[0].position.y, 50.0f, 1e-4f);
+    EXPECT_GT(run->glyphs[1].position.x, run->glyphs[0].position.x);
+    ASSERT_NE(run->outline, nullptr);
+    EXPECT_TRUE(run->fill.has_value());
+    EXPECT_TRUE(run->stroke.has_value());
+    // The stored outline is the glyphs' own outline, placed: recomputing it gives the same box.
+    TextRun copy = *run;
+    copy.update_outline();
+    ASSERT_NE(copy.outline, nullptr);
+    const Rect a = run->outline->tight_bounds(), b = copy.outline->tight_bounds();
+    EXPECT_NEAR(a.left, b.left, 1e-3f);
+    EXPECT_NEAR(a.right, b.right, 1e-3f);
+    EXPECT_NEAR(a.top, b.top, 1e-3f);
+}
+
+TEST(SvgText, RotateListsReachTheGlyphs) {
+    REQUIRE_DEJAVU();
+    text::FontDatabase db = dejavu_database();
+    const Parsed p = parse("<text x='10' y='50' rotate='30 0'>Hi</text>", &db);
+    const TextRun* run = first_run(p.doc.scene.root);
+    ASSERT_NE(run, nullptr);
+    ASSERT_EQ(run->glyphs.size(), 2u);
+    EXPECT_FLOAT_EQ(run->glyphs[0].rotate_deg, 30.0f);
+    EXPECT_FLOAT_EQ(run->glyphs[1].rotate_deg, 0.0f);
+    EXPECT_TRUE(run->has_rotation());
+}
+
+// resvg's font sizes (svg.cpp's parse_font_size): medium = 12 px, steps of 1.2, and a root
+// without font-size at 12 px, as the conformance references are drawn.
+TEST(SvgText, FontSizeKeywordsFollowResvg) {
+    REQUIRE_DEJAVU();
+    text::FontDatabase db = dejavu_database();
+    const auto size_of = [&](const std::string& attrs) {
+        SvgOptions options;
+        options.fonts = &db;
+        Result<SvgDocument> doc = parse_svg(
+            "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='100' "
+            "font-family='DejaVu Sans'><text x='1' y='50' " +
+                attrs + ">Hi</text></svg>",
+            options);
+        EXPECT_TRUE(doc.ok());
+        const TextRun* run = doc.ok() ? first_run(doc.value().scene.root) : nullptr;
+        return run != nullptr ? run->size_px : -1.0f;
+    };
+    EXPECT_NEAR(size_of(""), 12.0f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='medium'"), 12.0f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='small'"), 10.0f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='xx-small'"), 12.0f / 1.728f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='x-large'"), 17.28f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='xx-large'"), 20.736f, 1e-4f);
+    EXPECT_NEAR(size_of("font-size='2em'"), 24.0f, 1e-4f);
 }
 
 }  // namespace

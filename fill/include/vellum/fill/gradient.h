@@ -27,10 +27,18 @@ PremulColor sample_ramp(std::span<const ColorStop> stops, float t);
 
 /// The ramp parameter at `p`, given in the gradient's own space (user space mapped through the
 /// inverse of GradientCommon::transform, units already resolved), before spread. nullopt where
-/// the gradient is undefined (a radial gradient's cone misses the point): nothing is drawn
-/// there.
+/// the gradient is undefined (a radial gradient's cone misses the point, or a focal point on
+/// the end circle leaves the half-plane behind it): nothing is drawn there. The degenerate
+/// shapes SVG paints with the last stop (start == end, radius 0, end angle ≤ start angle) give
+/// t = 1; resolve_paint_units() (scene/) turns them into a SolidPaint for every spread.
 std::optional<float> gradient_t(const LinearGradient& g, Point p);
 std::optional<float> gradient_t(const RadialGradient& g, Point p);
 std::optional<float> gradient_t(const SweepGradient& g, Point p);
+
+/// The ordered-dither offset for a gradient's colour channels at device pixel (x, y), added
+/// before 8-bit quantisation so smooth ramps show no bands (RenderOptions::dither_gradients):
+/// the 4 × 4 Bayer matrix, (b + 0.5) / 16 − 0.5 for its entry b, over 255, so values lie in
+/// (−0.5, 0.5) / 255 and average zero over each 4 × 4 block. Any integers (negative wrap).
+float ramp_dither(int x, int y);
 
 }  // namespace vellum

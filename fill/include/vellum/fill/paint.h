@@ -73,8 +73,9 @@ struct LinearGradient {
 };
 
 /// The two-point conical gradient of SVG 2 and Canvas: circles interpolated from the focal
-/// circle (focal, focal_radius) at t = 0 to the end circle (center, radius) at t = 1; a pixel
-/// takes the largest t ≥ 0 whose circle has non-negative radius and passes through it. SVG 2:
+/// circle (focal, focal_radius) at t = 0 to the end circle (center, radius) at t = 1, and on
+/// past both ends; a pixel takes the largest t whose circle has non-negative radius and passes
+/// through it (Canvas; t < 0 only when focal_radius > 0). SVG 2:
 /// a focal point on or outside the end circle is kept where it is (the cone case), not moved
 /// inside as SVG 1.1 did; pixels no circle reaches draw nothing.
 struct RadialGradient {

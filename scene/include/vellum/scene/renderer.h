@@ -17,6 +17,20 @@ enum class Antialias : std::uint8_t {
     kNone,      ///< Aliased: a pixel is in when its centre is.
 };
 
+/// How TextRun nodes are drawn (issue #5, the CLI's --text-mode).
+enum class TextMode : std::uint8_t {
+    /// GL: atlas glyph quads for unrotated, solid-filled text under a scale-and-translate
+    /// transform up to a device size threshold (gl_text.h), outlines otherwise. Cairo: glyph
+    /// outlines (cairo_glyph_path). Default.
+    kAuto,
+    /// Glyph outlines filled and stroked like any path (Cairo: cairo_glyph_path).
+    kOutline,
+    /// GL: atlas glyph quads for every unrotated solid fill the atlas can hold, whatever the
+    /// size. Cairo: cairo_show_glyphs for unrotated fills. Strokes and what the atlas cannot
+    /// draw (rotation, skew, gradients) still go through outlines.
+    kAtlas,
+};
+
 /// What to render and how.
 struct RenderOptions {
     /// Output size in pixels. Range [1, ∞). Default: 0 (must be set).
@@ -30,6 +44,12 @@ struct RenderOptions {
     Antialias antialias = Antialias::kAnalytic;
     /// Curve flattening tolerance and friends. Default: 0.1 px.
     ApproximationOptions approximation;
+    /// How text is drawn. Default: kAuto.
+    TextMode text_mode = TextMode::kAuto;
+    /// Ordered (4 × 4 Bayer) dithering of gradient colours, ±0.5/255, before 8-bit
+    /// quantisation, so smooth ramps show no bands (issue #4). GL only: Cairo cannot dither and
+    /// ignores it. Comparison tests turn it off. Default: true.
+    bool dither_gradients = true;
 };
 
 /// A backend that turns a Scene into pixels. Implementations: the GL stencil renderer

@@ -38,6 +38,14 @@ struct Shape {
     std::optional<StrokeFill> stroke;
 };
 
+}  // namespace vellum
+
+// TextRun (text_run.h) uses FillStyle, StrokeFill and Shape above; the mark tells it they exist.
+#define VELLUM_SCENE_STYLES_DEFINED
+#include "vellum/scene/text_run.h"
+
+namespace vellum {
+
 struct Node;
 struct Group;
 
@@ -75,14 +83,20 @@ struct Group {
 
 /// One element of the scene tree.
 struct Node {
-    std::variant<Shape, Group> item;
+    std::variant<Shape, Group, TextRun> item;
 };
 
 /// `paint` with PaintUnits::kObjectBoundingBox geometry mapped into user space through
 /// `bounds` (the painted shape's bounding box without stroke, SVG's objectBoundingBox), and
-/// kUserSpace paints returned as they are. nullopt when the paint draws nothing: an
+/// kUserSpace paints returned as they are. Gradients: transform = bbox · transform (SVG applies
+/// gradientTransform inside the bbox mapping). ScenePattern: `tile` mapped to user units;
+/// content_units kObjectBoundingBox wraps `content` in a group mapping bbox fractions to user
+/// space (translate(left, top) · scale(width, height)). ImagePaint has no units. A gradient
+/// that paints one colour (one stop, start == end, radius 0, end angle ≤ start angle) becomes
+/// the SolidPaint of its last normalised stop. nullopt when the paint draws nothing: an
 /// objectBoundingBox paint on a box of zero width or height (SVG: such a paint is not
-/// rendered), or a singular paint transform.
+/// rendered), a singular paint transform, a gradient without stops, a null or empty image or
+/// pattern content, an empty tile.
 std::optional<Paint> resolve_paint_units(const Paint& paint, const Rect& bounds);
 
 /// A document ready to render: a size in user units and a root group. A renderer maps the

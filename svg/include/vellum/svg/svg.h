@@ -34,6 +34,12 @@ struct SvgOptions {
     /// thread-safe, so one document at a time). Not owned: it must outlive the parse. When
     /// null, text elements are skipped with a diagnostic. Default: nullptr.
     text::FontDatabase* fonts = nullptr;
+    /// The directory relative `image` references resolve against. load_svg() sets it to the
+    /// file's directory when empty; empty means the current directory. Default: "".
+    std::string base_dir;
+    /// Whether `image` may read files (relative or file: references); data: URIs always
+    /// load. The CLI's --no-external turns it off. Default: true.
+    bool allow_external = true;
 };
 
 /// A parsed document: the scene and what could not be rendered.

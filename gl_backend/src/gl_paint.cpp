@@ -1,0 +1,530 @@
+// Paint records, pattern tiles and paint textures of the GL backend (gl_paint.h). The shader
+// half is gl_paint_shader.h; the CPU reference both are tested against is fill/gradient.h.
+#include "gl_paint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+#include "vellum/fill/gradient.h"
+#include "vellum/scene/scene.h"
+
+namespace vellum::gl {
+
+void PaintTable::clear() {
+    texels.clear();
+    images = {};
+    mip_slots = 0;
+    open_slots = 0;
+    kinds = 0;
+    fitted.clear();
+}
+
+void PaintTable::end_chunk() {
+    for (int s = 0; s < kImageSlots; ++s) {
+        if ((open_slots & (1u << s)) == 0) images[static_cast<std::size_t>(s)].reset();
+    }
+    mip_slots &= open_slots;
+}
+
+namespace {
+
+// The linear part of `m`, for tile keys.
+struct Linear {
+    double a, b, c, d;
+    bool operator==(const Linear&) const = default;
+};
+
+Linear linear_of(const Transform& m) { return {m.a(), m.b(), m.c(), m.d()}; }
+
+bool uses_bounds(const ScenePattern& p) {
+    return p.units == PaintUnits::kObjectBoundingBox ||
+           p.content_units == PaintUnits::kObjectBoundingBox;
+}
+
+// The shape's objectBoundingBox: its geometry without stroke (SVG 1.1 §7.11).
+Rect shape_bounds(const Shape& shape) { return shape.path ? shape.path->tight_bounds() : Rect{}; }
+
+bool same_key(const PatternTile& t, const ScenePattern& p, const Rect& bounds, const Linear& l) {
+    return t.content == p.content.get() && t.tile == p.tile && t.transform == p.transform &&
+           t.units == p.units && t.content_units == p.content_units &&
+           (!uses_bounds(p) || t.bounds == bounds) && Linear{t.a, t.b, t.c, t.d} == l;
+}
+
+const PatternTile* find_tile(const PatternTiles& tiles, const ScenePattern& p, const Rect& bounds,
+                             const Transform& xf) {
+    const Linear l = linear_of(xf);
+    for (const PatternTile& t : tiles.tiles) {
+        if (same_key(t, p, bounds, l)) return &t;
+    }
+    return nullptr;
+}
+
+// Renders the tile of pattern `p` painting a shape with `bounds` under `xf` into `tiles`,
+// unless it is there already.
+void request_tile(const ScenePattern& p, const Rect& bounds, const Transform& xf,
+                  const RenderOptions& options, const TileRenderFn& render, PatternTiles& tiles) {
+    if (find_tile(tiles, p, bounds, xf) != nullptr) return;
+    PatternTile entry;
+    entry.content = p.content.get();
+    entry.tile = p.tile;
+    entry.transform = p.transform;
+    entry.units = p.units;
+    entry.content_units = p.content_units;
+    if (uses_bounds(p)) entry.bounds = bounds;
+    const Linear l = linear_of(xf);
+    entry.a = l.a;
+    entry.b = l.b;
+    entry.c = l.c;
+    entry.d = l.d;
+    const std::optional<Paint> resolved = resolve_paint_units(Paint{p}, bounds);
+    const auto* pattern = resolved ? std::get_if<ScenePattern>(&*resolved) : nullptr;
+    if (pattern != nullptr) {
+        // The tile's size on the output: its sides mapped through pattern → device.
+        const Transform m = xf * pattern->transform;
+        const Rect tile = pattern->tile;
+        const Point side_x = m.map_vector({tile.width(), 0.0f});
+        const Point side_y = m.map_vector({0.0f, tile.height()});
+        const auto side = [](Point v) {
+            const double len = std::hypot(static_cast<double>(v.x), static_cast<double>(v.y));
+            // ceil so the tile is never coarser than the output; 1 px at least.
+            return static_cast<int>(
+                std::clamp(std::ceil(len - 1e-3), 1.0, static_cast<double>(kMaxTileSize)));
+        };
+        const int tw = side(side_x);
+        const int th = side(side_y);
+        Scene scene;
+        scene.width = tile.width();
+        scene.height = tile.height();
+        scene.root.children.push_back(Node{*pattern->content});
+        RenderOptions o = options;
+        o.width_px = tw;
+        o.height_px = th;
+        o.background = Color::transparent();
+        const double sx = tw / static_cast<double>(tile.width());
+        const double sy = th / static_cast<double>(tile.height());
+        o.view = Transform::scale(sx, sy) * Transform::translate(-tile.left, -tile.top);
+        if (std::shared_ptr<const Pixmap> pixels = render(scene, o)) {
+            entry.image.image = std::move(pixels);
+            // Image pixels → pattern space → user space.
+            entry.image.transform = pattern->transform * Transform::translate(tile.left, tile.top) *
+                                    Transform::scale(1.0 / sx, 1.0 / sy);
+            entry.image.extend = Extend::kRepeat;
+            entry.image.filter = ImageFilter::kBilinear;
+            // A tile that lands on the output pixel for pixel (tile → device exactly a
+            // translation) is sampled nearest: sharp even at a fractional offset, where
+            // bilinear would blur every edge, as resvg draws it (resvg suite: pattern/
+            // with-x-and-y, patternUnits=objectBoundingBox). Anything else, even rotations
+            // cancelling to within rounding (pattern/transform-and-patternTransform: a = 1 −
+            // 1e-16), stays bilinear, as it does there and in Cairo.
+            const Transform to_device = xf * entry.image.transform;
+            if (to_device.a() == 1.0 && to_device.d() == 1.0 && to_device.b() == 0.0 &&
+                to_device.c() == 0.0) {
+                entry.image.filter = ImageFilter::kNearest;
+            }
+        }
+    }
+    tiles.tiles.push_back(std::move(entry));
+}
+
+// Walks the scene as the planner does (gl_plan.cpp: parent · group transform) so the tiles'
+// keys are the planner's.
+void walk_tiles(const Group& group, const Transform& parent, const RenderOptions& options,
+                const TileRenderFn& render, PatternTiles& tiles) {
+    const Transform xf = parent * group.transform;
+    const auto visit_shape = [&](const Shape& shape) {
+        const Paint* paints[2] = {shape.fill ? &shape.fill->paint : nullptr,
+                                  shape.stroke ? &shape.stroke->paint : nullptr};
+        for (const Paint* paint : paints) {
+            const auto* p = paint != nullptr ? std::get_if<ScenePattern>(paint) : nullptr;
+            if (p != nullptr) request_tile(*p, shape_bounds(shape), xf, options, render, tiles);
+        }
+    };
+    for (const Node& node : group.children) {
+        if (const auto* shape = std::get_if<Shape>(&node.item)) {
+            visit_shape(*shape);
+        } else if (const auto* child = std::get_if<Group>(&node.item)) {
+            walk_tiles(*child, xf, options, render, tiles);
+        } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
+            if (std::optional<Shape> outline = run->as_shape()) visit_shape(*outline);
+        }
+    }
+    for (const Mask* mask : {group.clip.get(), group.mask.get()}) {
+        if (mask != nullptr && mask->content != nullptr) {
+            walk_tiles(*mask->content, xf, options, render, tiles);
+        }
+    }
+}
+
+void push(std::vector<float>& out, float x, float y = 0.0f, float z = 0.0f, float w = 0.0f) {
+    out.insert(out.end(), {x, y, z, w});
+}
+
+void push_matrix(std::vector<float>& out, const Transform& m) {
+    push(out, static_cast<float>(m.a()), static_cast<float>(m.c()), static_cast<float>(m.e()));
+    push(out, static_cast<float>(m.b()), static_cast<float>(m.d()), static_cast<float>(m.f()));
+}
+
+enum Kind : int { kLinear = 1, kRadial = 2, kSweep = 3, kImage = 4 };
+
+float f(double v) { return static_cast<float>(v); }
+double d(float v) { return static_cast<double>(v); }
+
+// Header, matrix, geometry (two texels), stops. Returns the record's address.
+std::size_t write_gradient(PaintTable& table, int kind, const GradientCommon& common,
+                           const Transform& to_paint, const std::array<float, 8>& geometry,
+                           bool dither) {
+    const std::vector<ColorStop> stops = normalize_stops(common.stops);
+    std::vector<float>& t = table.texels;
+    const std::size_t address = t.size() / 4;
+    table.kinds |= 1u << (kPaintKindShift + kind - 1);
+    if (stops.size() > 4) table.kinds |= kManyStopsBit;
+    push(t, static_cast<float>(kind), static_cast<float>(common.spread),
+         static_cast<float>(stops.size()), dither ? 1.0f : 0.0f);
+    push_matrix(t, to_paint);
+    push(t, geometry[0], geometry[1], geometry[2], geometry[3]);
+    push(t, geometry[4], geometry[5], geometry[6], geometry[7]);
+    const std::size_t offset_texels = (stops.size() + 3) / 4;
+    for (std::size_t k = 0; k < offset_texels * 4; ++k) {
+        // Padding 2 lies past every spread t in [0, 1], so the shader's count stops there.
+        t.push_back(k < stops.size() ? stops[k].offset : 2.0f);
+    }
+    for (const ColorStop& s : stops) {
+        const PremulColor c = s.color.premultiplied();
+        push(t, c.r, c.g, c.b, c.a);
+    }
+    return address;
+}
+
+// Box-filters `src` down by an integer factor so no side exceeds `max_size` (`src` itself
+// when none does).
+std::shared_ptr<const Pixmap> fit_texture(const std::shared_ptr<const Pixmap>& src, int max_size) {
+    const int side = std::max(src->width(), src->height());
+    if (side <= max_size) return src;
+    const int k = (side + max_size - 1) / max_size;
+    const int w = std::max(1, src->width() / k);
+    const int h = std::max(1, src->height() / k);
+    auto out = std::make_shared<Pixmap>(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            int sum[4] = {0, 0, 0, 0};
+            for (int j = 0; j < k; ++j) {
+                for (int i = 0; i < k; ++i) {
+                    const Rgba8 p = src->at(x * k + i, y * k + j);
+                    sum[0] += p.r;
+                    sum[1] += p.g;
+                    sum[2] += p.b;
+                    sum[3] += p.a;
+                }
+            }
+            const int n = k * k;
+            const auto avg = [&](int v) { return static_cast<std::uint8_t>((v + n / 2) / n); };
+            out->at(x, y) = Rgba8{avg(sum[0]), avg(sum[1]), avg(sum[2]), avg(sum[3])};
+        }
+    }
+    return out;
+}
+
+struct Writer {
+    PaintTable& table;
+    float opacity;
+    const Transform& xf;
+    const RenderOptions& options;
+    PaintRef& out;
+
+    // user → device is xf; the record maps device → paint space.
+    std::optional<Transform> to_paint(const Transform& paint_to_user) const {
+        std::optional<Transform> inv = (xf * paint_to_user).inverted();
+        if (!inv || !inv->is_finite()) return std::nullopt;
+        return inv;
+    }
+
+    AddPaint painted(std::size_t address, float alpha) {
+        if (!(alpha > 0.0f)) return AddPaint::kNothing;
+        out.color = PremulColor{static_cast<float>(address), 0.0f, 0.0f, std::min(alpha, 1.0f)};
+        out.painted = true;
+        return AddPaint::kOk;
+    }
+
+    AddPaint operator()(const SolidPaint& p) {
+        out.color = p.color.with_opacity(opacity).premultiplied();
+        out.painted = false;
+        return out.color.a > 0.0f ? AddPaint::kOk : AddPaint::kNothing;
+    }
+
+    AddPaint operator()(const LinearGradient& g) {
+        const auto m = to_paint(g.common.transform);
+        if (!m) return AddPaint::kNothing;
+        const double dx = d(g.end.x) - d(g.start.x);
+        const double dy = d(g.end.y) - d(g.start.y);
+        const double len2 = dx * dx + dy * dy;
+        if (!(len2 > 0.0)) return AddPaint::kNothing;  // resolve made it solid already
+        // t = ((p − start) · d) / |d|², as gradient_t.
+        const double gx = dx / len2, gy = dy / len2;
+        const double g0 = -(d(g.start.x) * gx + d(g.start.y) * gy);
+        const std::size_t a =
+            write_gradient(table, kLinear, g.common, *m, {f(gx), f(gy), f(g0), 0, 0, 0, 0, 0},
+                           options.dither_gradients);
+        return painted(a, opacity);
+    }
+
+    AddPaint operator()(const RadialGradient& g) {
+        auto m = to_paint(g.common.transform);
+        if (!m) return AddPaint::kNothing;
+        // gradient_t's quadratic, with every length divided by the largest one so its terms
+        // are O(1) in float (t does not change with a common scale).
+        const double cdx = d(g.center.x) - d(g.focal.x);
+        const double cdy = d(g.center.y) - d(g.focal.y);
+        const double dr = d(g.radius) - d(g.focal_radius);
+        const double size =
+            std::max({static_cast<double>(g.radius), static_cast<double>(g.focal_radius),
+                      std::hypot(cdx, cdy), 1e-30});
+        const double s = 1.0 / size;
+        *m = Transform::scale(s, s) * *m;
+        const double a = (cdx * cdx + cdy * cdy - dr * dr) * s * s;
+        const double scale = (cdx * cdx + cdy * cdy + dr * dr) * s * s;
+        const bool linear_case = std::abs(a) <= 1e-12 * scale;
+        const std::size_t addr =
+            write_gradient(table, kRadial, g.common, *m,
+                           {f(d(g.focal.x) * s), f(d(g.focal.y) * s), f(d(g.focal_radius) * s),
+                            f(dr * s), f(cdx * s), f(cdy * s), f(a), linear_case ? 1.0f : 0.0f},
+                           options.dither_gradients);
+        return painted(addr, opacity);
+    }
+
+    AddPaint operator()(const SweepGradient& g) {
+        const auto m = to_paint(g.common.transform);
+        if (!m) return AddPaint::kNothing;
+        const double span = d(g.end_angle_deg) - d(g.start_angle_deg);
+        if (!(span > 0.0)) return AddPaint::kNothing;  // resolve made it solid already
+        const std::size_t a =
+            write_gradient(table, kSweep, g.common, *m,
+                           {g.center.x, g.center.y, g.start_angle_deg, f(1.0 / span), 0, 0, 0, 0},
+                           options.dither_gradients);
+        return painted(a, opacity);
+    }
+
+    // The image as it goes into a texture: too large ones downscaled once a frame.
+    std::shared_ptr<const Pixmap> fitted(const std::shared_ptr<const Pixmap>& image) const {
+        if (std::max(image->width(), image->height()) <= kMaxImageSide) return image;
+        for (const auto& [original, copy] : table.fitted) {
+            if (original == image) return copy;
+        }
+        table.fitted.emplace_back(image, fit_texture(image, kMaxImageSide));
+        return table.fitted.back().second;
+    }
+
+    AddPaint operator()(const ImagePaint& p) {
+        if (p.image == nullptr || p.image->empty()) return AddPaint::kNothing;
+        const std::shared_ptr<const Pixmap> image = fitted(p.image);
+        // Image pixels → the (possibly downscaled) texture's pixels.
+        const Transform texture_to_image =
+            Transform::scale(static_cast<double>(p.image->width()) / image->width(),
+                             static_cast<double>(p.image->height()) / image->height());
+        const auto m = to_paint(p.transform * texture_to_image);
+        if (!m) return AddPaint::kNothing;
+        // A slot holding this image already, else a free one the array's budget allows.
+        int slot = -1;
+        for (int s = 0; s < kImageSlots && slot < 0; ++s) {
+            if (table.images[static_cast<std::size_t>(s)] == image) slot = s;
+        }
+        if (slot < 0) {
+            int w = image->width(), h = image->height(), layers = 1, free_slot = -1;
+            for (int s = 0; s < kImageSlots; ++s) {
+                const auto& held = table.images[static_cast<std::size_t>(s)];
+                if (held == nullptr) {
+                    if (free_slot < 0) free_slot = s;
+                    continue;
+                }
+                w = std::max(w, held->width());
+                h = std::max(h, held->height());
+                layers = std::max(layers, s + 1);
+            }
+            if (free_slot < 0) return AddPaint::kSlotsFull;
+            layers = std::max(layers, free_slot + 1);
+            const std::size_t bytes = std::size_t{4} * static_cast<std::size_t>(w) *
+                                      static_cast<std::size_t>(h) *
+                                      static_cast<std::size_t>(layers);
+            if (layers > 1 && bytes > kImageArrayBudget) return AddPaint::kSlotsFull;
+            slot = free_slot;
+        }
+        table.images[static_cast<std::size_t>(slot)] = image;
+        table.open_slots |= 1u << slot;
+        table.kinds |= kImageBit;
+        // Texels per device pixel: the longer column of device → texture.
+        const double texels = std::max(std::hypot(m->a(), m->b()), std::hypot(m->c(), m->d()));
+        const double top = std::floor(std::log2(std::max(image->width(), image->height())));
+        float lod = 0.0f;
+        if (p.filter == ImageFilter::kSmooth && texels > 1.0) {
+            lod = static_cast<float>(std::min(std::log2(texels), top));
+            table.mip_slots |= 1u << slot;
+            table.kinds |= kSmoothImageBit;
+        }
+        std::vector<float>& t = table.texels;
+        const std::size_t address = t.size() / 4;
+        push(t, static_cast<float>(kImage), static_cast<float>(p.extend),
+             static_cast<float>(p.filter), 0.0f);
+        push_matrix(t, *m);
+        push(t, static_cast<float>(slot), lod, static_cast<float>(top));
+        push(t, static_cast<float>(image->width()), static_cast<float>(image->height()));
+        return painted(address, opacity * std::clamp(p.opacity, 0.0f, 1.0f));
+    }
+
+    AddPaint operator()(const ScenePattern&) {
+        // Patterns arrive here as their tiles' ImagePaint (add_paint).
+        return AddPaint::kNothing;
+    }
+};
+
+}  // namespace
+
+void render_pattern_tiles(const Scene& scene, const RenderOptions& options,
+                          const TileRenderFn& render, PatternTiles& tiles) {
+    walk_tiles(scene.root, options.view, options, render, tiles);
+}
+
+AddPaint add_paint(PaintTable& table, const Paint& paint, float opacity, const Transform& xf,
+                   const Rect& bounds, const RenderOptions& options, const PatternTiles* tiles,
+                   PaintRef& out) {
+    opacity = std::clamp(opacity, 0.0f, 1.0f);
+    if (!(opacity > 0.0f)) return AddPaint::kNothing;
+    Writer writer{table, opacity, xf, options, out};
+    if (const auto* solid = std::get_if<SolidPaint>(&paint)) return writer(*solid);
+    if (const auto* pattern = std::get_if<ScenePattern>(&paint)) {
+        // The tile render_pattern_tiles made for this pattern, shape and scale.
+        const PatternTile* tile =
+            tiles != nullptr ? find_tile(*tiles, *pattern, bounds, xf) : nullptr;
+        if (tile == nullptr || tile->image.image == nullptr) return AddPaint::kNothing;
+        return writer(tile->image);
+    }
+    const std::optional<Paint> resolved = resolve_paint_units(paint, bounds);
+    if (!resolved) return AddPaint::kNothing;
+    return std::visit(writer, *resolved);
+}
+
+void PaintTextures::begin_frame() {
+    uploaded_ = 0;
+    // The array is kept: a next frame with the same images (the same pointers, held here)
+    // binds it again without an upload.
+}
+
+void PaintTextures::release() {
+    if (api_ != nullptr) {
+        for (GLuint* id : {&table_texture_, &array_texture_}) {
+            if (*id != 0) api_->DeleteTextures(1, id);
+            *id = 0;
+        }
+    }
+    table_rows_ = 0;
+    uploaded_ = 0;
+    array_images_ = {};
+    array_mipmapped_ = false;
+}
+
+Status PaintTextures::bind(const Api& api, const PaintTable& table, int max_size) {
+    Status s = upload_and_bind(api, table, max_size);
+    // Leave the scratch unit active (gl_renderer.cpp's make_texture uses it too), so a texture
+    // bound later without choosing a unit cannot replace the paint table or the images.
+    api.ActiveTexture(GL_TEXTURE0 + 15);
+    return s;
+}
+
+Status PaintTextures::upload_and_bind(const Api& api, const PaintTable& table, int max_size) {
+    api_ = &api;
+    const std::size_t texels = table.texels.size() / 4;
+    const auto width = static_cast<std::size_t>(kPaintTableWidth);
+    const auto rows = static_cast<int>((texels + width - 1) / width);
+    api.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kPaintTableUnit));
+    if (rows > table_rows_) {
+        if (rows > max_size) {
+            return make_error(ErrorCode::kLimit, "paint table exceeds the GL texture size");
+        }
+        // Doubling, so a frame reallocates a few times at most; a new texture starts empty,
+        // so everything is uploaded again.
+        const int capacity = std::min(std::max({rows, 2 * table_rows_, 16}), max_size);
+        if (table_texture_ != 0) api.DeleteTextures(1, &table_texture_);
+        api.GenTextures(1, &table_texture_);
+        api.BindTexture(GL_TEXTURE_2D, table_texture_);
+        api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        api.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kPaintTableWidth, capacity, 0, GL_RGBA,
+                       GL_FLOAT, nullptr);
+        table_rows_ = capacity;
+        uploaded_ = 0;
+    }
+    api.BindTexture(GL_TEXTURE_2D, table_texture_);
+    if (texels > uploaded_) {
+        // From the start of the row holding the first new texel: whole rows, then the rest.
+        const std::size_t first_row = uploaded_ / width;
+        const std::size_t full_rows = texels / width;
+        const float* data = table.texels.data();
+        if (full_rows > first_row) {
+            api.TexSubImage2D(GL_TEXTURE_2D, 0, 0, static_cast<GLint>(first_row), kPaintTableWidth,
+                              static_cast<GLsizei>(full_rows - first_row), GL_RGBA, GL_FLOAT,
+                              data + first_row * width * 4);
+        }
+        if (const std::size_t rest = texels - full_rows * width; rest > 0) {
+            api.TexSubImage2D(GL_TEXTURE_2D, 0, 0, static_cast<GLint>(full_rows),
+                              static_cast<GLsizei>(rest), 1, GL_RGBA, GL_FLOAT,
+                              data + full_rows * width * 4);
+        }
+        uploaded_ = texels;
+    }
+    api.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kImageUnit));
+    int layers = 0, w = 1, h = 1;
+    bool same = true;
+    for (int s = 0; s < kImageSlots; ++s) {
+        const auto& image = table.images[static_cast<std::size_t>(s)];
+        // Layers another chunk left in the array may stay: this chunk's records never name them.
+        if (image != nullptr && image != array_images_[static_cast<std::size_t>(s)]) same = false;
+        if (image == nullptr) continue;
+        layers = s + 1;
+        w = std::max(w, image->width());
+        h = std::max(h, image->height());
+    }
+    const bool need_mips = table.mip_slots != 0;
+    if (layers == 0) return Ok{};
+    if (same && array_texture_ != 0 && (array_mipmapped_ || !need_mips)) {
+        api.BindTexture(GL_TEXTURE_2D_ARRAY, array_texture_);
+        return Ok{};
+    }
+    if (w > max_size || h > max_size) {
+        return make_error(ErrorCode::kLimit, "image exceeds the GL texture size");
+    }
+    // A new array (the last one may still be read by queued draws): each slot's image at its
+    // layer's top-left corner; the rest zero, as mip levels average it in at the image edges.
+    if (array_texture_ != 0) api.DeleteTextures(1, &array_texture_);
+    api.GenTextures(1, &array_texture_);
+    api.BindTexture(GL_TEXTURE_2D_ARRAY, array_texture_);
+    api.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER,
+                      need_mips ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST);
+    api.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    const std::vector<std::uint8_t> zeros(need_mips ? std::size_t{4} * static_cast<std::size_t>(w) *
+                                                          static_cast<std::size_t>(h) *
+                                                          static_cast<std::size_t>(layers)
+                                                    : 0);
+    api.TexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA8, w, h, layers, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   need_mips ? zeros.data() : nullptr);
+    api.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    for (int s = 0; s < layers; ++s) {
+        const auto& image = table.images[static_cast<std::size_t>(s)];
+        array_images_[static_cast<std::size_t>(s)] = image;
+        if (image == nullptr) continue;
+        api.TexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, s, image->width(), image->height(), 1,
+                          GL_RGBA, GL_UNSIGNED_BYTE, image->data());
+    }
+    for (int s = layers; s < kImageSlots; ++s) array_images_[static_cast<std::size_t>(s)].reset();
+    if (need_mips) api.GenerateMipmap(GL_TEXTURE_2D_ARRAY);
+    array_mipmapped_ = need_mips;
+    return Ok{};
+}
+
+void set_paint_samplers(const Api& api, GLuint program) {
+    // Samplers a shader without paint modes lacks have location −1, which GL ignores.
+    api.Uniform1i(api.GetUniformLocation(program, "u_paint"), kPaintTableUnit);
+    api.Uniform1i(api.GetUniformLocation(program, "u_images"), kImageUnit);
+}
+
+}  // namespace vellum::gl

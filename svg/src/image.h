@@ -1,0 +1,85 @@
+#pragma once
+
+// The SVG `image` element (issue #6; SVG 2 §5.7): data: URIs (base64 or percent-encoded) and
+// relative file references holding PNG, JPEG, SVG or SVGZ, placed by x/y/width/height and
+// preserveAspectRatio. Raster images become a rectangle filled with an ImagePaint; SVG
+// images are parsed as documents of their own and placed as a group. Private to svg/.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vellum/fill/paint.h"
+#include "vellum/scene/scene.h"
+#include "vellum/svg/svg.h"
+
+namespace vellum::detail {
+
+/// Decodes a data: URI ("data:[<media type>][;base64],<data>"). Base64 skips white space
+/// (documents wrap it) and accepts missing padding; percent-encoding is decoded otherwise.
+/// `media_type` receives the type ("" when none). nullopt when malformed.
+std::optional<std::vector<std::uint8_t>> decode_data_uri(std::string_view uri,
+                                                         std::string* media_type = nullptr);
+
+/// The element nesting depth at which an SVG image's document starts (thread-local; 0 outside
+/// image loading): svg.cpp sets it to the <image> element's depth while loading, and a
+/// document's builder starts counting there, so kMaxNestingDepth bounds the stack across
+/// nested documents, not per document.
+int& image_base_depth();
+
+/// Starts a top-level document (svg.cpp, when image_base_depth() is 0): forgets the decoded
+/// images cached for the last one and its count of SVG image documents.
+void reset_image_state();
+
+/// The decoded content of an image reference.
+struct ImageContent {
+    /// A raster image (premultiplied), or null.
+    std::shared_ptr<const Pixmap> raster;
+    /// An SVG image's scene (its size and root group), when not raster.
+    std::optional<Scene> svg;
+    /// Scene nodes in `svg` (groups and shapes), for the per-document budget. Default: 0.
+    std::size_t nodes = 0;
+    /// Intrinsic size in user units: pixels, or the SVG document's size.
+    double width = 0.0;
+    double height = 0.0;
+};
+
+/// Decodes `bytes` by their signature (PNG, JPEG, gzip → SVGZ, else SVG text; `media_type`
+/// only breaks ties). An SVG image is parsed with `options` (fonts, base_dir; nested images
+/// count against a depth limit of 4). Errors carry a message for the diagnostic.
+Result<ImageContent> decode_image(std::span<const std::uint8_t> bytes, std::string_view media_type,
+                                  const SvgOptions& options);
+
+/// Resolves an `href` (a data: URI, or a path relative to options.base_dir when
+/// options.allow_external) and decodes it. Errors say why nothing is drawn. Results are
+/// cached per top-level document (an image instanced a million times through `use` decodes
+/// once), and a document may hold at most 256 SVG images in all, nested ones included (each is
+/// a document parse: `use` of images inside images would otherwise multiply), and the scene
+/// nodes of the SVG images it places add up to at most 1,000,000 (each `use` of one copies it).
+Result<ImageContent> load_image(std::string_view href, const SvgOptions& options);
+
+/// What an `image` element asks for, its lengths resolved to user units.
+struct ImagePlacement {
+    double x = 0.0;
+    double y = 0.0;
+    /// nullopt: auto (from the image's intrinsic size and aspect ratio).
+    std::optional<double> width;
+    std::optional<double> height;
+    /// The preserveAspectRatio attribute as written. Default: "xMidYMid meet".
+    std::string preserve_aspect_ratio = "xMidYMid meet";
+    /// From image-rendering. Default: kBilinear.
+    ImageFilter filter = ImageFilter::kBilinear;
+};
+
+/// The scene node for `content` placed by `placement`: a group mapping the image's
+/// intrinsic box onto the viewport, clipped to the viewport when the image overflows it
+/// (slice). nullopt when nothing shows (a zero or negative size). `warn` receives problems
+/// with the attributes (an invalid preserveAspectRatio falls back to the default).
+std::optional<Node> place_image(const ImageContent& content, const ImagePlacement& placement,
+                                const std::function<void(std::string)>& warn);
+
+}  // namespace vellum::detail

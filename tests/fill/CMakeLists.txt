@@ -1,0 +1,6 @@
+vellum_test(fill_tests
+    SOURCES
+        gradient_test.cpp
+        paint_units_test.cpp
+    DEPS vellum::fill vellum::scene
+    LABEL fill)
