@@ -3,11 +3,17 @@
 // drawn by the GL backend's atlas text vs cairo_show_glyphs (and both outline paths), the same
 // scene through both renderers in one run. BM_Text20k_Ratio renders a block of frames with each
 // in every iteration and reports show_glyphs time / atlas time as its `ratio` counter (issue #5
-// asks for >= 2; on llvmpipe with 2 loaded cores it measured 0.35: not met there). Each frame is
-// whole: planning or Cairo's walk, drawing and readback into a Pixmap.
+// asks for >= 2; on llvmpipe with 2 loaded cores it measured 0.33–0.35, and 0.40–0.43 with the
+// span covers of gl_plan.cpp's add_atlas_text_cpu: not met there — ~80% of the GL frame's CPU
+// is llvmpipe shading and blending the covers, which a constant-colour shader only cuts by a
+// third). Each frame is whole: planning or Cairo's walk, drawing and readback into a Pixmap.
 // Fonts: Debian's fonts-dejavu-core.
 
 #include <benchmark/benchmark.h>
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <cstdio>
@@ -186,6 +192,16 @@ struct Frame {
 // Made once (the GL context and the scene are slow to make); null GL when no context.
 Frame& frame() {
     static Frame f = [] {
+#ifdef __GLIBC__
+        // Each frame allocates its 8 MiB output (and Cairo its surface): with glibc's default
+        // thresholds whether those come back from the heap or as fresh, faulted-in pages
+        // depended on the other renderer's allocations in between — after quad-path GL frames
+        // (VELLUM_GL_MASK=gpu) Cairo's frames took 80 ms instead of 12, mostly in page faults
+        // (this VM makes them dear). Large blocks kept in the heap and never trimmed: both
+        // renderers reuse memory alike, whichever ran before.
+        mallopt(M_MMAP_THRESHOLD, 256 << 20);
+        mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
         Frame out;
         static std::unique_ptr<vellum::GlRenderer> gl;
         if (auto made = vellum::GlRenderer::create(vellum::GlContextKind::kOsMesa)) {

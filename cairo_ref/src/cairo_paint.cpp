@@ -101,7 +101,14 @@ bool set_source(cairo_t* cr, PatternPtr pattern, const Transform& pattern_to_use
 
 void add_stops(cairo_pattern_t* pattern, const GradientCommon& common, float opacity) {
     std::vector<ColorStop> stops = normalize_stops(common.stops);
-    for (const ColorStop& s : cairo_emulated_stops(stops, opacity)) {
+    if (common.interpolation == ColorInterpolation::kStraight) {
+        // pixman interpolates straight colour itself: the stops go in as they are.
+        const float k = std::clamp(opacity, 0.0f, 1.0f);
+        for (ColorStop& s : stops) s.color.a *= k;
+    } else {
+        stops = cairo_emulated_stops(stops, opacity);
+    }
+    for (const ColorStop& s : stops) {
         cairo_pattern_add_color_stop_rgba(pattern, d(s.offset), d(s.color.r), d(s.color.g),
                                           d(s.color.b), d(s.color.a));
     }
@@ -190,7 +197,8 @@ bool set_sweep_source(cairo_t* cr, const SweepGradient& g, float opacity) {
                 {static_cast<float>(box.x0 + x) + 0.5f, static_cast<float>(box.y0 + y) + 0.5f});
             std::uint32_t word = 0;
             if (std::optional<float> t = gradient_t(g, p)) {
-                const PremulColor c = sample_ramp(stops, apply_spread(*t, g.common.spread));
+                const PremulColor c =
+                    sample_ramp(stops, apply_spread(*t, g.common.spread), g.common.interpolation);
                 word = argb_word(c.r * opacity, c.g * opacity, c.b * opacity, c.a * opacity);
             }
             std::memcpy(row + static_cast<std::size_t>(x) * 4, &word, 4);
@@ -252,8 +260,23 @@ Result<bool> set_pattern_source(cairo_t* cr, const ScenePattern& p, float opacit
     const double th = d(p.tile.height());
     double dev_w = std::hypot(to_device.a() * tw, to_device.b() * tw);
     double dev_h = std::hypot(to_device.c() * th, to_device.d() * th);
-    const bool fits =
-        dev_w * dev_h <= kMaxRasterPixels && dev_w <= kMaxRasterSide && dev_h <= kMaxRasterSide;
+    // The GL backend's cap (gl_paint.cpp): a tile is rasterised at most twice the output's
+    // longer side, so its cost follows the output, not the zoom (a pattern under scale(2e9)
+    // drew a 16 Mpx raster per use). A capped tile is stretched, never aligned.
+    bool capped = false;
+    if (cairo_surface_t* target = cairo_get_group_target(cr);
+        cairo_surface_get_type(target) == CAIRO_SURFACE_TYPE_IMAGE) {
+        const double cap = std::max(256.0, 2.0 * std::max(cairo_image_surface_get_width(target),
+                                                          cairo_image_surface_get_height(target)));
+        if (dev_w > cap || dev_h > cap) {
+            const double k = cap / std::max(dev_w, dev_h);
+            dev_w *= k;
+            dev_h *= k;
+            capped = true;
+        }
+    }
+    const bool fits = !capped && dev_w * dev_h <= kMaxRasterPixels && dev_w <= kMaxRasterSide &&
+                      dev_h <= kMaxRasterSide;
     if (!fits && dev_w * dev_h > kMaxRasterPixels) {
         const double k = std::sqrt(kMaxRasterPixels / (dev_w * dev_h));
         dev_w *= k;

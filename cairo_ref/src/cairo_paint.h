@@ -26,7 +26,8 @@ using DrawContentFn = std::function<Status(cairo_t* cr, const Group& content)>;
 Result<bool> set_paint_source(cairo_t* cr, const Paint& paint, float opacity, const Rect& bounds,
                               const DrawContentFn& draw);
 
-/// The stops given to Cairo for normalised `stops` times `opacity`: pixman interpolates
+/// The stops given to Cairo for normalised `stops` times `opacity` under
+/// ColorInterpolation::kPremultiplied (kStraight needs none): pixman interpolates
 /// straight (not premultiplied) colour, so where alpha changes between two stops the
 /// segment is split (exactly when one end is transparent: it takes the other's colour) so
 /// Cairo's ramp follows the premultiplied one within 1/255. Exposed for the tests.

@@ -36,9 +36,10 @@ std::vector<ColorStop> normalize_stops(std::span<const ColorStop> stops) {
 
 float apply_spread(float t, Spread spread) {
     if (std::isnan(t)) return t;
-    // An infinite t (a point at infinity of the ramp) has no repeat phase: it takes the end
-    // colour it runs towards, as pad does.
-    if (spread == Spread::kPad || std::isinf(t)) return std::clamp(t, 0.0f, 1.0f);
+    // Pad is sample_ramp's own rule (before the first stop → the first, past the last → the
+    // last). An infinite t (a point at infinity of the ramp) has no repeat phase: it takes the
+    // end colour it runs towards, as pad does.
+    if (spread == Spread::kPad || std::isinf(t)) return t;
     // Computed in double: t − ⌊t⌋ in float loses the phase for large |t| faster.
     double td = static_cast<double>(t);
     if (spread == Spread::kRepeat) {
@@ -50,19 +51,28 @@ float apply_spread(float t, Spread spread) {
     return static_cast<float>(1.0 - std::abs(m - 1.0));
 }
 
-PremulColor sample_ramp(std::span<const ColorStop> stops, float t) {
+PremulColor sample_ramp(std::span<const ColorStop> stops, float t,
+                        ColorInterpolation interpolation) {
     if (stops.empty()) return {};
-    t = clamp01(t);
+    // Before the first offset (NaN too: every comparison fails): the first stop, however many
+    // share its offset; the GL shader's count of offsets ≤ t is 0 there as well.
+    if (!(t >= stops.front().offset)) return stops.front().color.premultiplied();
     // The first stop strictly past t; the one before it is the last stop at or before t, which
     // is the right-hand side of a hard transition at t.
     auto it = std::upper_bound(stops.begin(), stops.end(), t,
                                [](float v, const ColorStop& s) { return v < s.offset; });
-    if (it == stops.begin()) return stops.front().color.premultiplied();
     if (it == stops.end()) return stops.back().color.premultiplied();
-    const ColorStop& lo = *(it - 1);
+    const ColorStop& lo = *(it - 1);  // it > begin: t ≥ the first offset
     const ColorStop& hi = *it;
     // hi.offset > t ≥ lo.offset, so the span is positive.
     float f = (t - lo.offset) / (hi.offset - lo.offset);
+    if (interpolation == ColorInterpolation::kStraight) {
+        const Color& a = lo.color;
+        const Color& b = hi.color;
+        return Color{a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f,
+                     a.a + (b.a - a.a) * f}
+            .premultiplied();
+    }
     return lerp(lo.color.premultiplied(), hi.color.premultiplied(), f);
 }
 

@@ -87,11 +87,19 @@ void request_tile(const ScenePattern& p, const Rect& bounds, const Transform& xf
         const Rect tile = pattern->tile;
         const Point side_x = m.map_vector({tile.width(), 0.0f});
         const Point side_y = m.map_vector({0.0f, tile.height()});
-        const auto side = [](Point v) {
+        // A tile is rendered at most twice the output's longer side (and kMaxTileSize): a tile
+        // that large already covers the output four times over, and past it the cost grows
+        // with the zoom instead of the output — a pattern under scale(2e9) rendered a 4096²
+        // tile per use, seconds each on llvmpipe (found by robustness_tests). Only a single
+        // tile zoomed past that size loses sharpness.
+        const double cap = std::min(
+            static_cast<double>(kMaxTileSize),
+            std::max(256.0,
+                     2.0 * static_cast<double>(std::max(options.width_px, options.height_px))));
+        const auto side = [cap](Point v) {
             const double len = std::hypot(static_cast<double>(v.x), static_cast<double>(v.y));
             // ceil so the tile is never coarser than the output; 1 px at least.
-            return static_cast<int>(
-                std::clamp(std::ceil(len - 1e-3), 1.0, static_cast<double>(kMaxTileSize)));
+            return static_cast<int>(std::clamp(std::ceil(len - 1e-3), 1.0, cap));
         };
         const int tw = side(side_x);
         const int th = side(side_y);
@@ -181,8 +189,10 @@ std::size_t write_gradient(PaintTable& table, int kind, const GradientCommon& co
     const std::size_t address = t.size() / 4;
     table.kinds |= 1u << (kPaintKindShift + kind - 1);
     if (stops.size() > 4) table.kinds |= kManyStopsBit;
+    const bool straight = common.interpolation == ColorInterpolation::kStraight;
+    // Flags: 1 dither, 2 straight stops (the shader premultiplies after interpolating).
     push(t, static_cast<float>(kind), static_cast<float>(common.spread),
-         static_cast<float>(stops.size()), dither ? 1.0f : 0.0f);
+         static_cast<float>(stops.size()), (dither ? 1.0f : 0.0f) + (straight ? 2.0f : 0.0f));
     push_matrix(t, to_paint);
     push(t, geometry[0], geometry[1], geometry[2], geometry[3]);
     push(t, geometry[4], geometry[5], geometry[6], geometry[7]);
@@ -192,6 +202,10 @@ std::size_t write_gradient(PaintTable& table, int kind, const GradientCommon& co
         t.push_back(k < stops.size() ? stops[k].offset : 2.0f);
     }
     for (const ColorStop& s : stops) {
+        if (straight) {
+            push(t, s.color.r, s.color.g, s.color.b, s.color.a);
+            continue;
+        }
         const PremulColor c = s.color.premultiplied();
         push(t, c.r, c.g, c.b, c.a);
     }

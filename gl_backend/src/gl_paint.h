@@ -7,7 +7,7 @@
 //
 // Record layout, in texels from its address h (what the vertex colour's r carries):
 //   h+0  kind (1 linear, 2 radial, 3 sweep, 4 image), spread or extend, stop count or filter,
-//        dither flag
+//        flags (gradients: 1 dither, + 2 straight stops, ColorInterpolation::kStraight)
 //   h+1  row 0 of the device → paint space map (a, c, e) (the vertex shader maps each vertex;
 //   h+2  row 1 (b, d, f)                                   the map is affine, so interpolation
 //                                                          is exact)
@@ -17,13 +17,14 @@
 //        sweep: (cx, cy, start_deg, 1 / span_deg)
 //        image: (layer, level of detail, top mip level, 0)
 //   h+4  radial: (cdx, cdy, a, 1 if a ≈ 0: the linear case); image: (width, height) in pixels
-//   h+5  gradients: offsets, four to a texel (padded with 2, past any t), then one
-//        premultiplied colour texel per stop.
+//   h+5  gradients: offsets, four to a texel (padded with 2, past any t), then one colour
+//        texel per stop: premultiplied, or straight with flag 2 (the shader premultiplies
+//        after interpolating: one multiply, no branch).
 // Stops are evaluated in the shader rather than baked into a ramp texture: hard stops stay
 // exact at any zoom, the semantics are sample_ramp's own (last stop at a shared offset), and
 // 1,000 gradients cost ~10 texels each instead of 1,000 baked 1024-texel rows (16 MiB of
-// RGBA32F a frame). One difference from apply_spread + sample_ramp: pad does not clamp t, so
-// t < 0 takes the first stop even when several share offset 0 (Cairo and resvg do so too).
+// RGBA32F a frame). Pad does not clamp t, as apply_spread does not: t < 0 takes the first stop
+// even when several share offset 0 (Cairo and resvg do so too).
 //
 // llvmpipe runs both sides of every branch (masked lanes still fetch), so the costs are shaped
 // for it: the record's constants are fetched per vertex into flat varyings (with up to four

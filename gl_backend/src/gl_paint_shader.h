@@ -23,7 +23,7 @@ out vec2 v_paint;           // the paint-space position: affine, so interpolatio
 flat out vec4 v_g0;         // geometry
 flat out vec4 v_g1;
 flat out vec4 v_off;        // up to four stop offsets (padded with 2)
-flat out vec4 v_s0;         // and their premultiplied colours
+flat out vec4 v_s0;         // and their colours (premultiplied, or straight: flag 2)
 flat out vec4 v_s1;
 flat out vec4 v_s2;
 flat out vec4 v_s3;
@@ -146,10 +146,9 @@ vec4 image_color(vec2 p) {
 
 #if defined(PAINT_LINEAR) || defined(PAINT_RADIAL) || defined(PAINT_SWEEP)
 #define PAINT_GRADIENT
-// apply_spread (fill/paint.h's order: pad, repeat, reflect), except that pad keeps t: the
-// ramp gives t < 0 the first stop and t > 1 the last, so a hard stop at offset 0 or 1 does not
-// reach into the padded part (Cairo and resvg paint the first stop before it; clamping first,
-// as apply_spread + sample_ramp do, would paint the last stop at offset 0 there).
+// apply_spread (fill/paint.h's order: pad, repeat, reflect); pad keeps t, as apply_spread
+// does: the ramp gives t < 0 the first stop and t > 1 the last, so a hard stop at offset 0 or
+// 1 does not reach into the padded part (Cairo and resvg paint the first stop before it).
 float spread_t(float t, int s) {
     if (s == 0) return t;
     if (s == 1) return t - floor(t);
@@ -277,13 +276,17 @@ vec4 paint_color(ivec2 ip) {
 #endif
     if (!defined) return vec4(0.0);
     int n = int(v_head.z + 0.5);
+    int flags = int(v_head.w + 0.5);  // 1 dither, 2 straight stops
     t = spread_t(t, int(v_head.y + 0.5));
 #ifdef PAINT_MANY_STOPS
-    vec4 color = (n <= 4 ? ramp4(t, n) : ramp_table(t, n)) * v_color.a;
+    vec4 color = n <= 4 ? ramp4(t, n) : ramp_table(t, n);
 #else
-    vec4 color = ramp4(t, n) * v_color.a;
+    vec4 color = ramp4(t, n);
 #endif
-    return v_head.w > 0.5 ? dither(color, ip) : color;
+    // Straight stops (ColorInterpolation::kStraight) were interpolated straight: premultiply.
+    color.rgb *= (flags & 2) != 0 ? color.a : 1.0;
+    color *= v_color.a;
+    return (flags & 1) != 0 ? dither(color, ip) : color;
 #endif
 }
 

@@ -132,6 +132,90 @@ int winding_bound(const FlatPath& flat) {
     return *std::max_element(std::begin(cells), std::end(cells));
 }
 
+// Clips every contour of `flat` to `guard` (Sutherland–Hodgman, one rectangle side at a
+// time; clipping a closed polygon to a convex region keeps the winding number of every point
+// inside it, so fills inside the guard are unchanged). Runs of points on one side collapse to
+// their ends. This bounds the work for absurd geometry — a circle under scale(1e30) flattens
+// to 262,144 segments, each spanning the whole target, and its convex fan took minutes on
+// llvmpipe — so the planner only calls it for paths reaching far past the target.
+void clip_to_guard(FlatPath& flat, const Rect& guard, std::vector<Point>& scratch_a,
+                   std::vector<Point>& scratch_b) {
+    std::vector<Point> points;
+    std::vector<Contour> contours;
+    Rect bounds = Rect::empty();
+    for (const Contour& c : flat.contours) {
+        if (c.end - c.begin < 3) continue;  // Fills skip these too (accumulate_rows).
+        std::vector<Point>* in = &scratch_a;
+        std::vector<Point>* out = &scratch_b;
+        in->assign(flat.points.begin() + c.begin, flat.points.begin() + c.end);
+        for (int side = 0; side < 4 && in->size() >= 3; ++side) {
+            // side 0..3: x ≥ left, x ≤ right, y ≥ top, y ≤ bottom.
+            const bool vertical = side < 2;
+            const double edge = side == 0   ? guard.left
+                                : side == 1 ? guard.right
+                                : side == 2 ? guard.top
+                                            : guard.bottom;
+            const double dir = side % 2 == 0 ? 1.0 : -1.0;
+            const auto inside = [&](Point p) {
+                return dir * ((vertical ? static_cast<double>(p.x) : static_cast<double>(p.y)) -
+                              edge) >=
+                       0.0;
+            };
+            out->clear();
+            for (std::size_t i = 0; i < in->size(); ++i) {
+                const Point p = (*in)[i];
+                const Point q = (*in)[(i + 1) % in->size()];
+                const bool pin = inside(p);
+                if (pin) out->push_back(p);
+                if (pin != inside(q)) {
+                    // In double: the endpoints may be 1e31 apart.
+                    const double pa = vertical ? p.x : p.y, qa = vertical ? q.x : q.y;
+                    const double pb = vertical ? p.y : p.x, qb = vertical ? q.y : q.x;
+                    const double t = (edge - pa) / (qa - pa);
+                    const auto b = static_cast<float>(pb + (qb - pb) * t);
+                    const auto e = static_cast<float>(edge);
+                    out->push_back(vertical ? Point{e, b} : Point{b, e});
+                }
+            }
+            std::swap(in, out);
+        }
+        if (in->size() < 3) continue;
+        // Drop points whose neighbours lie on the same guard side as they do.
+        const auto on_same_side = [&](Point a, Point b, Point d) {
+            return (a.x == b.x && b.x == d.x && (b.x == guard.left || b.x == guard.right)) ||
+                   (a.y == b.y && b.y == d.y && (b.y == guard.top || b.y == guard.bottom));
+        };
+        const std::size_t n = in->size();
+        Contour kept{static_cast<std::uint32_t>(points.size()), 0, true};
+        for (std::size_t i = 0; i < n; ++i) {
+            const Point prev = (*in)[(i + n - 1) % n];
+            const Point cur = (*in)[i];
+            const Point next = (*in)[(i + 1) % n];
+            if (on_same_side(prev, cur, next)) continue;
+            points.push_back(cur);
+            bounds = bounds.joined(cur);
+        }
+        kept.end = static_cast<std::uint32_t>(points.size());
+        if (kept.end - kept.begin >= 3) {
+            contours.push_back(kept);
+        } else {
+            points.resize(kept.begin);
+        }
+    }
+    flat.points.swap(points);
+    flat.contours.swap(contours);
+    flat.bounds = bounds;
+}
+
+// Grows `r` to multiples of 4 px on both axes (clamped to the target): llvmpipe shades 4 × 4
+// pixel blocks, and a rectangle on that grid fills whole blocks (its fast path).
+void align_text_rect(PixelRect& r, int width, int height) {
+    r.x0 &= ~3;
+    r.y0 &= ~3;
+    r.x1 = std::min(width, (r.x1 + 3) & ~3);
+    r.y1 = std::min(height, (r.y1 + 3) & ~3);
+}
+
 struct Builder {
     const RenderOptions& options;
     Plan& plan;
@@ -143,7 +227,8 @@ struct Builder {
     int page = -1;                     // the open segment's atlas page, if any
     bool glyph_quads = false;          // the open segment has kGlyph quads (gl_text.h)
     int shelf_x = 0, shelf_y = 0, shelf_h = 0;
-    FlatPath& flat;  // reused between paths
+    FlatPath& flat;                     // reused between paths
+    std::vector<Point> clip_a, clip_b;  // clip_to_guard's scratch
     int depth = 0;
 
     Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
@@ -581,10 +666,26 @@ struct Builder {
                  d.top > static_cast<float>(options.height_px) + 1.0f);
     }
 
+    // Paths reaching further than the target's own size past it are clipped to that guard
+    // (clip_to_guard): nothing visible changes, and absurd coordinates cost no more than
+    // the visible part.
+    void guard(FlatPath& f) {
+        const auto w = static_cast<float>(options.width_px);
+        const auto h = static_cast<float>(options.height_px);
+        const Rect g = Rect::from_ltrb(-w - 64.0f, -h - 64.0f, 2.0f * w + 64.0f, 2.0f * h + 64.0f);
+        const Rect b = f.bounds;
+        if (b.is_empty() ||
+            (b.left >= g.left && b.right <= g.right && b.top >= g.top && b.bottom <= g.bottom)) {
+            return;
+        }
+        clip_to_guard(f, g, clip_a, clip_b);
+    }
+
     void add_shape(const Shape& shape, const Transform& xf) {
         if (!shape.path || shape.path->empty()) return;
         if (shape.fill && may_touch_target(shape, xf, 0.0f)) {
             flatten(*shape.path, xf, options.approximation, flat);
+            guard(flat);
             add_painted_flat(shape.fill->rule, shape.fill->paint, shape.fill->opacity, shape, xf);
         }
         // A stroke reaches at most width/2 × the miter limit past the path (miter joins), or
@@ -601,6 +702,7 @@ struct Builder {
                 stroke_to_path(*shape.path, shape.stroke->style, tolerance);
             if (!outline) return;
             flatten(*outline, xf, options.approximation, flat);
+            guard(flat);
             // Strokes are filled nonzero, so overlapping parts of one stroke blend once.
             add_painted_flat(FillRule::kNonZero, shape.stroke->paint, shape.stroke->opacity, shape,
                              xf);
@@ -681,18 +783,21 @@ struct Builder {
 
     // Software GL (PlanConfig::cpu_mask): the same glyph rasters and placement, composited on
     // the CPU into the run's rectangle of the coverage atlas (glyph over glyph, a + b − ab, as
-    // Cairo composites overlapping glyphs) and covered in 4-row bands like a CPU mask: a few
-    // bands per line instead of two triangles per glyph. On llvmpipe, 2 loaded cores, the
-    // 20,000-glyph frame of text_bench took 70–80 ms this way and 84 ms as quads.
+    // Cairo composites overlapping glyphs) and covered by one quad per span of glyph-touched
+    // 4 px × 16-row blocks (on the device grid, as llvmpipe shades): a few quads per line
+    // instead of two triangles per glyph. On llvmpipe, 2 loaded cores, the 20,000-glyph frame
+    // of text_bench took 70–80 ms this way and 84 ms as quads with full-width 4-row bands,
+    // ~10–15% less with these spans (rasterising the covers is ~80% of the frame's CPU).
     // False when the run's rectangle does not fit an atlas page: then quads are drawn.
     bool add_atlas_text_cpu(const TextRun& run, const Transform& xf, float size,
                             const PremulColor& color) {
         if (run.outline == nullptr) return true;  // no glyph has ink
         if (sink && segment_vertices() > kSinkSegmentVertices) flush_segment();
         // The outline's control box holds every raster but for its AA fringe (pixel_rect).
-        const PixelRect rect = pixel_rect(xf.map_rect(run.outline->control_bounds()),
-                                          options.width_px, options.height_px);
+        PixelRect rect = pixel_rect(xf.map_rect(run.outline->control_bounds()), options.width_px,
+                                    options.height_px);
         if (rect.empty()) return true;
+        align_text_rect(rect, options.width_px, options.height_px);
         const int w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
         int ax = 0, ay = 0;
         if (!atlas_alloc(w, h, ax, ay)) {
@@ -707,8 +812,15 @@ struct Builder {
         for (int y = 0; y < h; ++y) {
             std::fill_n(dst + static_cast<std::size_t>(y) * stride, w, std::uint8_t{0});
         }
-        std::vector<std::pair<int, int>>& spans = plan.scratch_spans;
-        spans.assign(static_cast<std::size_t>(h), {w, 0});
+        // Which blocks (4 px wide, on bands of kRows device rows) a glyph box touches: only
+        // those are covered. 16-row bands on the device grid (llvmpipe's 16 × 16 blocks) beat
+        // 4 rows and 32 in text_bench (ratio 0.45–0.51 vs 0.40–0.41 and 0.46–0.48, 2 loaded
+        // cores): fewer quads against a few more empty pixels shaded.
+        constexpr int kRows = 16;
+        const int band_y = rect.y0 & ~(kRows - 1);
+        const int bands = (rect.y1 - band_y + kRows - 1) / kRows, blocks = (w + 3) / 4;
+        std::vector<std::uint8_t>& used_blocks = plan.scratch_blocks;
+        used_blocks.assign(static_cast<std::size_t>(bands) * static_cast<std::size_t>(blocks), 0);
         for (const TextGlyph& g : run.glyphs) {
             if (g.font >= run.fonts.size() || run.fonts[g.font] == nullptr) continue;
             const text::Font& font = *run.fonts[g.font];
@@ -747,26 +859,39 @@ struct Builder {
                     std::uint8_t& d = row[x - rect.x0];
                     d = static_cast<std::uint8_t>(d + c - (d * c + 127) / 255);
                 }
-                auto& [lo, hi] = spans[static_cast<std::size_t>(y - rect.y0)];
-                lo = std::min(lo, x0 - rect.x0);
-                hi = std::max(hi, x1 - rect.x0);
+            }
+            for (int by = (y0 - band_y) / kRows; by <= (y1 - 1 - band_y) / kRows; ++by) {
+                std::fill(used_blocks.begin() + by * blocks + (x0 - rect.x0) / 4,
+                          used_blocks.begin() + by * blocks + (x1 - 1 - rect.x0) / 4 + 1,
+                          std::uint8_t{1});
             }
         }
         const int index = std::max(1, grid.max_over(rect).first);
         std::vector<Vertex>& cover = batch(index).cover;
         const std::size_t first = cover.size();
-        constexpr int kBand = 4;  // as add_flat's CPU covers
-        for (int r = 0; r < h; r += kBand) {
-            int lo = w, hi = 0;
-            for (int k = r; k < std::min(h, r + kBand); ++k) {
-                lo = std::min(lo, spans[static_cast<std::size_t>(k)].first);
-                hi = std::max(hi, spans[static_cast<std::size_t>(k)].second);
+        // Spans of used blocks, joined across gaps of up to kGap blocks: a quad fewer costs
+        // llvmpipe more than a few empty blocks shaded (the gaps between words).
+        constexpr int kGap = 2;
+        for (int by = 0; by < bands; ++by) {
+            const std::uint8_t* row = used_blocks.data() + by * blocks;
+            int bx = 0;
+            while (bx < blocks) {
+                if (row[bx] == 0) {
+                    ++bx;
+                    continue;
+                }
+                const int start = bx;
+                int end = bx + 1;  // one past the last used block of the span
+                for (int k = end; k < blocks && k <= end + kGap; ++k) {
+                    if (row[k] != 0) end = k + 1;
+                }
+                bx = end;
+                quad(cover,
+                     PixelRect{rect.x0 + 4 * start, std::max(rect.y0, band_y + kRows * by),
+                               rect.x0 + std::min(w, 4 * end),
+                               std::min(rect.y1, band_y + kRows * by + kRows)},
+                     Mode::kAtlasCoverage, color);
             }
-            if (lo >= hi) continue;
-            quad(cover,
-                 PixelRect{rect.x0 + lo, rect.y0 + r, rect.x0 + hi,
-                           rect.y0 + std::min(h, r + kBand)},
-                 Mode::kAtlasCoverage, color);
         }
         for (std::size_t i = first; i < cover.size(); ++i) {
             cover[i].ax = static_cast<float>(ax - rect.x0);
@@ -928,6 +1053,14 @@ double right_share(double u0, double u1) {
 
 namespace {
 
+// v converted to int after clamping to [lo, hi] in double (NaN gives lo), so no conversion
+// is out of range.
+int clamped_int(double v, int lo, int hi) {
+    if (!(v >= lo)) return lo;
+    if (v > hi) return hi;
+    return static_cast<int>(v);
+}
+
 // The shared core of accumulate_coverage{,_u8}: accumulates deltas into s.deltas (all zero
 // on entry, left all zero), then calls emit(row, lo, hi, sums, tail) per row: the row's prefix
 // sums are 0 left of column lo, sums[lo, hi) in [lo, hi), and `tail` from hi to the width
@@ -957,8 +1090,11 @@ void accumulate_rows(const FlatPath& flat, int x0, int y0, int width, int height
         }
         if (by <= 0.0 || ay >= height || ay == by) return;
         const double slope = (bx - ax) / (by - ay);
-        const int row0 = std::max(0, static_cast<int>(std::floor(ay)));
-        const int row1 = std::min(height - 1, static_cast<int>(std::ceil(by)) - 1);
+        // Rows and columns are clamped in double before the conversion: a coordinate of 1e31
+        // (scale(1e30) on a rect) is far outside int, and converting it is undefined — it
+        // once indexed past the scratch rows. Past the rectangle ±1 every value acts alike.
+        const int row0 = clamped_int(std::floor(ay), 0, height - 1);
+        const int row1 = clamped_int(std::ceil(by) - 1.0, 0, height - 1);
         for (int row = row0; row <= row1; ++row) {
             const double top = std::max(ay, static_cast<double>(row));
             const double bottom = std::min(by, static_cast<double>(row + 1));
@@ -967,8 +1103,8 @@ void accumulate_rows(const FlatPath& flat, int x0, int y0, int width, int height
             // x at the top and bottom of the row's piece.
             const double xt = ax + (top - ay) * slope;
             const double xb = ax + (bottom - ay) * slope;
-            const int c0 = static_cast<int>(std::floor(std::min(xt, xb)));
-            const int c1 = static_cast<int>(std::floor(std::max(xt, xb)));
+            const int c0 = clamped_int(std::floor(std::min(xt, xb)), -1, width + 1);
+            const int c1 = clamped_int(std::floor(std::max(xt, xb)), -1, width + 1);
             double* line = acc.data() + static_cast<std::size_t>(row) * row_stride;
             // Column i gets c_i = dy · right_share; columns past c1 get dy. Store differences;
             // the prefix sum starts at column 0, so columns left of the rectangle (a path

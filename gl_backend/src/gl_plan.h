@@ -147,6 +147,8 @@ struct Plan {
     FlatPath scratch_flat;
     CoverageScratch scratch_coverage;
     std::vector<std::pair<int, int>> scratch_spans;
+    /// Atlas text's 4 × 4 blocks in use (gl_plan.cpp); scratch reused between frames.
+    std::vector<std::uint8_t> scratch_blocks;
 };
 
 /// The stencil's low 7 bits count winding (bit 7 is reserved for clipping), modulo 128: a point

@@ -240,6 +240,9 @@ PaintServers::Resolved PaintServers::gradient(const xmlNode* server, const Rect&
         return std::nullopt;
     };
     GradientCommon common;
+    // Chrome/Skia, Firefox, resvg and librsvg all interpolate SVG stops in straight colour
+    // (SVG 1.1 §13.2 does not say premultiplied), and resvg's tests expect it.
+    common.interpolation = ColorInterpolation::kStraight;
     common.units = PaintUnits::kObjectBoundingBox;
     for (const xmlNode* n : chain) {
         const std::optional<std::string> v = attr(n, "gradientUnits");

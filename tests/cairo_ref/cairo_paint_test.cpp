@@ -134,7 +134,8 @@ void expect_matches_reference(const Pixmap& px, const RadialGradient& g) {
             const std::optional<float> t = gradient_t(g, p);
             int want = 255;
             if (t) {
-                const PremulColor c = sample_ramp(stops, apply_spread(*t, g.common.spread));
+                const PremulColor c =
+                    sample_ramp(stops, apply_spread(*t, g.common.spread), g.common.interpolation);
                 want = static_cast<int>(std::lround((c.r + (1.0f - c.a)) * 255.0f));
             }
             // Pixels at the cone's edge are partly covered in pixman's evaluation (it samples
@@ -285,6 +286,50 @@ TEST(CairoPaint, RampsInterpolatePremultiplied) {
     EXPECT_NEAR(mid.b, 126, 3);
 }
 
+TEST(CairoPaint, RampsInterpolateStraightWhenAsked) {
+    // The same ramp with kStraight (SVG's rule): pixman's own straight interpolation. At
+    // t = 0.505 the straight mix is (0.495, 0, 0.505, 0.495), premultiplied (0.245, 0, 0.250,
+    // 0.495); over white (191, 129, 193): purple, not the premultiplied (255, 126, 126).
+    LinearGradient g = linear({0, 0}, {100, 0}, Spread::kPad);
+    g.common.stops = {{0.0f, Color{1, 0, 0, 1}}, {1.0f, Color{0, 0, 1, 0}}};
+    g.common.interpolation = ColorInterpolation::kStraight;
+    const Pixmap px = render(filled(100, 4, g), 100, 4);
+    const std::vector<ColorStop> stops = normalize_stops(g.common.stops);
+    const auto over_white = [](float v, float a) {
+        return static_cast<int>(std::lround((v + 1.0f - a) * 255.0f));
+    };
+    for (int x : {10, 50, 90}) {
+        const PremulColor c =
+            sample_ramp(stops, (static_cast<float>(x) + 0.5f) / 100.0f, g.common.interpolation);
+        const Rgba8 got = px.at(x, 1);
+        SCOPED_TRACE(x);
+        // kRampTolerance: pixman's fixed-point t and 8-bit channels.
+        EXPECT_NEAR(got.r, over_white(c.r, c.a), kRampTolerance) << cairo_note();
+        EXPECT_NEAR(got.g, over_white(c.g, c.a), kRampTolerance);
+        EXPECT_NEAR(got.b, over_white(c.b, c.a), kRampTolerance);
+    }
+    EXPECT_NEAR(px.at(50, 1).r, 191, kRampTolerance);
+    EXPECT_NEAR(px.at(50, 1).b, 193, kRampTolerance);
+}
+
+TEST(CairoPaint, PadBeforeEqualOffsetsTakesTheFirstStop) {
+    // Red and green share offset 0: before the ramp starts (x < 50) pixman pads with the first
+    // stop, red, as sample_ramp and the GL shader do; inside, the ramp runs green → blue.
+    LinearGradient g = linear({50, 0}, {100, 0}, Spread::kPad);
+    g.common.stops = {
+        {0.0f, Color{1, 0, 0, 1}}, {0.0f, Color{0, 1, 0, 1}}, {1.0f, Color{0, 0, 1, 1}}};
+    for (ColorInterpolation ci :
+         {ColorInterpolation::kPremultiplied, ColorInterpolation::kStraight}) {
+        g.common.interpolation = ci;
+        const Pixmap px = render(filled(100, 4, g), 100, 4);
+        EXPECT_EQ(px.at(20, 1), (Rgba8{255, 0, 0, 255})) << cairo_note();
+        const Rgba8 in = px.at(75, 1);  // t = 0.51: green → blue
+        EXPECT_EQ(in.r, 0);
+        EXPECT_NEAR(in.g, 125, kRampTolerance);
+        EXPECT_NEAR(in.b, 130, kRampTolerance);
+    }
+}
+
 TEST(CairoPaint, EmulatedStopsFollowThePremultipliedRamp) {
     // pixman interpolates straight colour between the stops it is given; between the emulated
     // stops that must stay within 1/255 of the premultiplied ramp (cairo_paint.h).
@@ -305,7 +350,7 @@ TEST(CairoPaint, EmulatedStopsFollowThePremultipliedRamp) {
                         mix(lo.color.b, hi->color.b), mix(lo.color.a, hi->color.a)};
         }
         const PremulColor got = straight.premultiplied();
-        const PremulColor want = sample_ramp(stops, t);
+        const PremulColor want = sample_ramp(stops, t, ColorInterpolation::kPremultiplied);
         SCOPED_TRACE(t);
         EXPECT_NEAR(got.r, want.r, 1.0f / 255.0f);
         EXPECT_NEAR(got.g, want.g, 1.0f / 255.0f);

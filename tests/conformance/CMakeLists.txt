@@ -30,44 +30,44 @@ endfunction()
 vellum_conformance_test(conformance_geom_cairo SET geom BACKEND cairo MIN_MATCHES 190)
 
 # 130 tests; rsvg-convert matches 92. 47 with the SVG-reader structure work (use, nested svg,
-# symbol, switch, <style>); 109 with clipPath, mask, image and the nested-viewport clip (#6).
-# The 21 left: 11 masks whose content is a gradient from transparent white to black (resvg
-# interpolates straight colour, so its luminance peaks mid-ramp; Vellum interpolates
-# premultiplied as issue #4 asks, which gives luminance 0 throughout), and 10 where only the
-# 1-unit image frame differs, drawn at 3.75 px a unit (viewBox 80 at width 300: the 9
-# structure/image/embedded-* and external-svg-with-transform) or non-uniformly scaled
-# (svg/preserveAspectRatio=none): resvg quantises edge coverage to quarters (0 and 192 where
-# the exact areas are 32 and 160), past the 10 % rule.
-vellum_conformance_test(conformance_structure_cairo SET structure BACKEND cairo MIN_MATCHES 107)
+# symbol, switch, <style>); 109 with clipPath, mask, image and the nested-viewport clip (#6);
+# 120 since SVG gradients interpolate straight colour as resvg and browsers do
+# (ColorInterpolation::kStraight: the 11 masks whose content is a transparent-white → black
+# gradient, e.g. masking/mask/simple-case, now match). The 10 left: only the 1-unit image frame
+# differs, drawn at 3.75 px a unit (viewBox 80 at width 300: the 8 structure/image/embedded-*
+# and external-svg-with-transform) or non-uniformly scaled (svg/preserveAspectRatio=none):
+# resvg quantises edge coverage to quarters (0 and 192 where the exact areas are 32 and 160),
+# past the 10 % rule.
+vellum_conformance_test(conformance_structure_cairo SET structure BACKEND cairo MIN_MATCHES 118)
 
-# The same set through GL (layers for clips and masks, gl_plan.cpp add_mask): 109 too, the same
-# 21 misses.
-vellum_conformance_test(conformance_structure_gl SET structure BACKEND gl MIN_MATCHES 107)
+# The same set through GL (layers for clips and masks, gl_plan.cpp add_mask): 120 too, the same
+# 10 misses.
+vellum_conformance_test(conformance_structure_gl SET structure BACKEND gl MIN_MATCHES 118)
 
-# 125 tests; rsvg-convert matches 100. 119 with the paint servers of issue #4. The six left:
-# three patterns whose tile is a fractional number of device pixels (resvg rounds the tile
-# raster and repeats at the rounded period, 38 px for 37.5: pattern-on-child,
-# recursive-on-child, self-recursive-on-child) and three ramps with stop alpha (stop/hsla-color,
-# radialGradient/hsla-color, stop-opacity/50percent), where resvg interpolates straight colour
-# and Vellum premultiplied, as issue #4 asks.
-vellum_conformance_test(conformance_paint_cairo SET paint BACKEND cairo MIN_MATCHES 117)
+# 125 tests; rsvg-convert matches 100. 119 with the paint servers of issue #4; 122 since SVG
+# gradients interpolate straight colour as resvg and browsers do (ColorInterpolation::kStraight:
+# stop/hsla-color, radialGradient/hsla-color, stop-opacity/50percent). The three left: patterns
+# whose tile is a fractional number of device pixels (resvg rounds the tile raster and repeats
+# at the rounded period, 38 px for 37.5: pattern-on-child, recursive-on-child,
+# self-recursive-on-child).
+vellum_conformance_test(conformance_paint_cairo SET paint BACKEND cairo MIN_MATCHES 120)
 
-# The same set through GL (issue #4: paints in the cover shader): 119 of 125 too, the same six
-# misses (three fractional-tile patterns, three ramps with stop alpha, as above). Patterns that
-# land on the output pixel for pixel are sampled nearest, as resvg does (gl_paint.cpp).
-vellum_conformance_test(conformance_paint_gl SET paint BACKEND gl MIN_MATCHES 117)
+# The same set through GL (issue #4: paints in the cover shader): 122 of 125 too, the same
+# three fractional-tile pattern misses. Patterns that land on the output pixel for pixel are
+# sampled nearest, as resvg does (gl_paint.cpp).
+vellum_conformance_test(conformance_paint_gl SET paint BACKEND gl MIN_MATCHES 120)
 
 # The GL backend must match at least as many as the Cairo reference (issue #3). 192 at the time
 # of writing: the four SVG 2 choices above, no-size's quarter-pixel grid, and
 # control-points-clamping-1 (0.53 % against the 0.5 % rule).
 vellum_conformance_test(conformance_geom_gl SET geom BACKEND gl MIN_MATCHES 190)
 
-# 68 tests; rsvg-convert matches 47. 58 with text as glyph outlines; 66 with TextRun, resvg's
+# 68 tests; rsvg-convert matches 47. 58 with text as glyph outlines; 67 with TextRun, resvg's
 # font sizes (medium = 12 px, 1.2 steps, a 12 px root), the line box as text's bounding box
-# (real-text-height) and the paint/masking work of the same round. The two left:
-# clip-path-with-transform-on-text (1.2 % over) and an SVG inside <image>.
-vellum_conformance_test(conformance_text_cairo SET text BACKEND cairo MIN_MATCHES 65)
+# (real-text-height) and the paint/masking work of the same round. The one left: an SVG inside
+# <image> (structure/image/embedded-svg-with-text).
+vellum_conformance_test(conformance_text_cairo SET text BACKEND cairo MIN_MATCHES 66)
 
 # The same set through GL, whose default text mode draws text up to 32 device px from the glyph
-# atlas (gl_text.h): 66 of 68 too, the same two misses.
-vellum_conformance_test(conformance_text_gl SET text BACKEND gl MIN_MATCHES 65)
+# atlas (gl_text.h): 67 of 68 too, the same miss.
+vellum_conformance_test(conformance_text_gl SET text BACKEND gl MIN_MATCHES 66)

@@ -52,34 +52,76 @@ TEST(NormalizeStops, ClampsColoursAndKeepsEmpty) {
     EXPECT_EQ(out[0].color, (Color{1.0f, 0.0f, 0.25f, 1.0f}));
 }
 
+constexpr ColorInterpolation kPremul = ColorInterpolation::kPremultiplied;
+constexpr ColorInterpolation kStraight = ColorInterpolation::kStraight;
+
 TEST(SampleRamp, InterpolatesPremultiplied) {
     // Opaque red to fully transparent blue: premultiplied, the midpoint is red at half alpha
     // (0.5, 0, 0, 0.5); a straight interpolation would tint it purple (0.25, 0, 0.25, 0.5).
     std::vector<ColorStop> stops{{0.0f, kRed}, {1.0f, Color{0, 0, 1, 0}}};
-    expect_premul(sample_ramp(stops, 0.5f), {0.5f, 0.0f, 0.0f, 0.5f});
-    expect_premul(sample_ramp(stops, 0.25f), {0.75f, 0.0f, 0.0f, 0.75f});
+    expect_premul(sample_ramp(stops, 0.5f, kPremul), {0.5f, 0.0f, 0.0f, 0.5f});
+    expect_premul(sample_ramp(stops, 0.25f, kPremul), {0.75f, 0.0f, 0.0f, 0.75f});
+}
+
+TEST(SampleRamp, InterpolatesStraight) {
+    // Transparent white (1, 1, 1, 0) → opaque black at t = 0.5. Straight: the mix of the
+    // straight colours is (0.5, 0.5, 0.5, 0.5), premultiplied (0.25, 0.25, 0.25, 0.5): grey,
+    // as browsers draw SVG's masks. Premultiplied: (0, 0, 0, 0) and (0, 0, 0, 1) mix to
+    // (0, 0, 0, 0.5), black at half alpha.
+    std::vector<ColorStop> stops{{0.0f, Color{1, 1, 1, 0}}, {1.0f, Color{0, 0, 0, 1}}};
+    expect_premul(sample_ramp(stops, 0.5f, kStraight), {0.25f, 0.25f, 0.25f, 0.5f});
+    expect_premul(sample_ramp(stops, 0.5f, kPremul), {0.0f, 0.0f, 0.0f, 0.5f});
+    // t = 0.25: straight (0.75, 0.75, 0.75, 0.25) → premultiplied 0.1875 a channel.
+    expect_premul(sample_ramp(stops, 0.25f, kStraight), {0.1875f, 0.1875f, 0.1875f, 0.25f});
+    // The ends are the stops themselves under both rules.
+    expect_premul(sample_ramp(stops, 0.0f, kStraight), {0, 0, 0, 0});
+    expect_premul(sample_ramp(stops, 1.0f, kStraight), {0, 0, 0, 1});
+    // Equal alphas: the two rules agree (red → green at half alpha, midpoint (0.25, 0.25, 0,
+    // 0.5) premultiplied).
+    std::vector<ColorStop> half{{0.0f, Color{1, 0, 0, 0.5f}}, {1.0f, Color{0, 1, 0, 0.5f}}};
+    expect_premul(sample_ramp(half, 0.5f, kStraight), {0.25f, 0.25f, 0.0f, 0.5f});
+    expect_premul(sample_ramp(half, 0.5f, kPremul), {0.25f, 0.25f, 0.0f, 0.5f});
 }
 
 TEST(SampleRamp, EndsAndClamping) {
     std::vector<ColorStop> stops{{0.2f, kRed}, {0.8f, kGreen}};
-    expect_premul(sample_ramp(stops, 0.1f), {1, 0, 0, 1});  // before the first stop
-    expect_premul(sample_ramp(stops, 0.9f), {0, 1, 0, 1});  // after the last
-    expect_premul(sample_ramp(stops, 0.5f), {0.5f, 0.5f, 0, 1});
-    expect_premul(sample_ramp(stops, -3.0f), {1, 0, 0, 1});  // clamped
-    expect_premul(sample_ramp(stops, 7.0f), {0, 1, 0, 1});
-    expect_premul(sample_ramp(stops, std::numeric_limits<float>::quiet_NaN()), {1, 0, 0, 1});
-    expect_premul(sample_ramp({}, 0.5f), {0, 0, 0, 0});
+    for (ColorInterpolation ci : {kPremul, kStraight}) {
+        expect_premul(sample_ramp(stops, 0.1f, ci), {1, 0, 0, 1});  // before the first stop
+        expect_premul(sample_ramp(stops, 0.9f, ci), {0, 1, 0, 1});  // after the last
+        expect_premul(sample_ramp(stops, 0.5f, ci), {0.5f, 0.5f, 0, 1});
+        expect_premul(sample_ramp(stops, -3.0f, ci), {1, 0, 0, 1});  // padded
+        expect_premul(sample_ramp(stops, 7.0f, ci), {0, 1, 0, 1});
+        expect_premul(sample_ramp(stops, std::numeric_limits<float>::quiet_NaN(), ci),
+                      {1, 0, 0, 1});
+        expect_premul(sample_ramp({}, 0.5f, ci), {0, 0, 0, 0});
+    }
 }
 
 TEST(SampleRamp, EqualOffsetsMakeAHardStep) {
     std::vector<ColorStop> stops{{0.0f, kRed}, {0.5f, kRed}, {0.5f, kBlue}, {1.0f, kBlue}};
-    expect_premul(sample_ramp(stops, 0.49f), {1, 0, 0, 1});
+    expect_premul(sample_ramp(stops, 0.49f, kPremul), {1, 0, 0, 1});
     // At the shared offset the last stop there (the right-hand side) wins.
-    expect_premul(sample_ramp(stops, 0.5f), {0, 0, 1, 1});
-    expect_premul(sample_ramp(stops, 0.51f), {0, 0, 1, 1});
+    expect_premul(sample_ramp(stops, 0.5f, kPremul), {0, 0, 1, 1});
+    expect_premul(sample_ramp(stops, 0.51f, kPremul), {0, 0, 1, 1});
     // Three stops at 0: t = 0 takes the last of them.
     std::vector<ColorStop> front{{0.0f, kRed}, {0.0f, kGreen}, {0.0f, kBlue}, {1.0f, kBlue}};
-    expect_premul(sample_ramp(front, 0.0f), {0, 0, 1, 1});
+    expect_premul(sample_ramp(front, 0.0f, kPremul), {0, 0, 1, 1});
+}
+
+TEST(SampleRamp, PadBeforeEqualOffsetsTakesTheFirst) {
+    // Before the first offset the first stop continues, even when several share offset 0 (the
+    // GL shader, Cairo and resvg agree); t = 0 itself is the shared offset: the last of them.
+    std::vector<ColorStop> front{{0.0f, kRed}, {0.0f, kGreen}, {1.0f, kBlue}};
+    expect_premul(sample_ramp(front, apply_spread(-0.25f, Spread::kPad), kPremul), {1, 0, 0, 1});
+    expect_premul(sample_ramp(front, -1e-6f, kStraight), {1, 0, 0, 1});
+    expect_premul(sample_ramp(front, 0.0f, kPremul), {0, 1, 0, 1});
+    // Past the last offset, the last of several sharing offset 1.
+    std::vector<ColorStop> back{{0.0f, kRed}, {1.0f, kGreen}, {1.0f, kBlue}};
+    expect_premul(sample_ramp(back, apply_spread(1.5f, Spread::kPad), kPremul), {0, 0, 1, 1});
+    expect_premul(sample_ramp(back, 1.0f, kPremul), {0, 0, 1, 1});
+    // An infinite t pads under repeat too: −∞ runs to the first stop.
+    const float inf = std::numeric_limits<float>::infinity();
+    expect_premul(sample_ramp(front, apply_spread(-inf, Spread::kRepeat), kPremul), {1, 0, 0, 1});
 }
 
 struct SpreadCase {
@@ -87,11 +129,12 @@ struct SpreadCase {
 };
 
 TEST(ApplySpread, PadRepeatReflect) {
-    // pad: clamp; repeat: t − ⌊t⌋; reflect: 1 − |t mod 2 − 1| (a triangle wave, 0 at even t).
+    // pad: t itself (sample_ramp pads); repeat: t − ⌊t⌋; reflect: 1 − |t mod 2 − 1| (a
+    // triangle wave, 0 at even t).
     const SpreadCase cases[] = {
-        {-1.25f, 0.0f, 0.75f, 0.75f}, {-0.5f, 0.0f, 0.5f, 0.5f}, {0.0f, 0.0f, 0.0f, 0.0f},
-        {0.3f, 0.3f, 0.3f, 0.3f},     {1.0f, 1.0f, 0.0f, 1.0f},  {1.7f, 1.0f, 0.7f, 0.3f},
-        {2.5f, 1.0f, 0.5f, 0.5f},
+        {-1.25f, -1.25f, 0.75f, 0.75f}, {-0.5f, -0.5f, 0.5f, 0.5f}, {0.0f, 0.0f, 0.0f, 0.0f},
+        {0.3f, 0.3f, 0.3f, 0.3f},       {1.0f, 1.0f, 0.0f, 1.0f},   {1.7f, 1.7f, 0.7f, 0.3f},
+        {2.5f, 2.5f, 0.5f, 0.5f},
     };
     for (const SpreadCase& c : cases) {
         SCOPED_TRACE(c.t);
@@ -104,8 +147,9 @@ TEST(ApplySpread, PadRepeatReflect) {
 TEST(ApplySpread, NanAndInfinity) {
     EXPECT_TRUE(std::isnan(apply_spread(std::nanf(""), Spread::kRepeat)));
     const float inf = std::numeric_limits<float>::infinity();
-    EXPECT_EQ(apply_spread(inf, Spread::kRepeat), 1.0f);
-    EXPECT_EQ(apply_spread(-inf, Spread::kReflect), 0.0f);
+    // No repeat phase at infinity: kept, for sample_ramp to pad towards that end.
+    EXPECT_EQ(apply_spread(inf, Spread::kRepeat), inf);
+    EXPECT_EQ(apply_spread(-inf, Spread::kReflect), -inf);
 }
 
 TEST(LinearT, Projection) {

@@ -312,6 +312,43 @@ TEST_P(GlTest, OpacityGroupIsIsolated) {
     EXPECT_EQ(out.at(5, 5), kWhite8);
 }
 
+// Regression (masking helper, fuzzing round): a rect under scale(1e30) crashed the coverage
+// accumulation (out-of-range float → int), and a circle under it took minutes (the flattener's
+// checked search at the segment cap; the convex fan of 262,144 target-wide triangles). Cairo is
+// no reference here: its 24.8 fixed point overflows, so the expected pixels are exact probes.
+TEST_P(GlTest, AbsurdCoordinatesRenderExactlyWhereTheyAreVisible) {
+    const auto shape_under = [](Path path, Transform t) {
+        Scene scene;
+        scene.width = 100;
+        scene.height = 100;
+        Shape shape;
+        shape.path = std::make_shared<const Path>(std::move(path));
+        shape.fill = FillStyle{SolidPaint{kRed}};
+        Group g;
+        g.transform = t;
+        g.children.push_back(Node{std::move(shape)});
+        scene.root.children.push_back(Node{std::move(g)});
+        return scene;
+    };
+    // The whole target lies inside the rect and inside the circle (centre 1e30, radius 1e31).
+    for (const Scene& scene : {shape_under(rect(0, 0, 10, 10), Transform::scale(1e30, 1e30)),
+                               shape_under(*PathBuilder().add_ellipse({1, 1}, {10, 10}).finish(),
+                                           Transform::scale(1e30, 1e30))}) {
+        const Pixmap out = render(scene, 100, 100);
+        EXPECT_EQ(out.at(0, 0), kRed8);
+        EXPECT_EQ(out.at(50, 50), kRed8);
+        EXPECT_EQ(out.at(99, 99), kRed8);
+    }
+    // A half plane whose far corners are 1e31 px away: its visible edge stays at x = 50.
+    const Scene half =
+        shape_under(*PathBuilder().add_rect(Rect::from_ltrb(-1e31f, -1e31f, 50.0f, 1e31f)).finish(),
+                    Transform());
+    const Pixmap out = render(half, 100, 100);
+    EXPECT_EQ(out.at(49, 50), kRed8);
+    EXPECT_EQ(out.at(50, 50), kWhite8);
+    EXPECT_EQ(out.at(0, 99), kRed8);
+}
+
 TEST_P(GlTest, RejectsAnEmptySize) {
     RenderOptions o = options(0, 10);
     EXPECT_FALSE(renderer_->render(Scene{}, o).ok());

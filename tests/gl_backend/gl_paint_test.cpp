@@ -125,7 +125,8 @@ Pixmap reference_gradient(const G& g, int w, int h, const Transform& view, float
                 to_gradient.map({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
             const std::optional<float> t = gradient_t(g, p);
             if (!t) continue;
-            const PremulColor c = sample_ramp(stops, apply_spread(*t, g.common.spread));
+            const PremulColor c =
+                sample_ramp(stops, apply_spread(*t, g.common.spread), g.common.interpolation);
             ref.at(x, y) = to8({c.r * opacity, c.g * opacity, c.b * opacity, c.a * opacity});
         }
     }
@@ -228,6 +229,29 @@ std::vector<GradientCase> gradient_cases() {
     many.start = {10, 50};
     many.end = {60, 10};
     v.push_back({"linear_many_stops", many, {}});
+    // Straight interpolation (ColorInterpolation::kStraight, SVG's rule): translucent and
+    // transparent stops whose straight mix differs from the premultiplied one (transparent
+    // white → black passes through grey, not black), and two stops at offset 0 whose first
+    // must pad the t < 0 side (left of (30, 10)).
+    LinearGradient straight;
+    straight.common.interpolation = ColorInterpolation::kStraight;
+    straight.common.stops = {{0.0f, Color{0, 0, 1, 1}},
+                             {0.0f, Color{1, 1, 1, 0}},
+                             {0.6f, Color{0, 0, 0, 1}},
+                             {1.0f, Color{0.9f, 0.2f, 0.1f, 0.5f}}};
+    straight.start = {30, 10};
+    straight.end = {60, 30};
+    v.push_back({"linear_straight_pad", straight, {}});
+    RadialGradient straight_radial;
+    straight_radial.common = ramp(Spread::kRepeat);
+    straight_radial.common.interpolation = ColorInterpolation::kStraight;
+    straight_radial.center = {40, 30};
+    straight_radial.radius = 18;
+    straight_radial.focal = {33, 26};
+    v.push_back({"radial_straight_repeat", straight_radial, {}});
+    LinearGradient many_straight = many;  // the paint table's ramp, straight
+    many_straight.common.interpolation = ColorInterpolation::kStraight;
+    v.push_back({"linear_many_stops_straight", many_straight, {}});
     LinearGradient viewed;
     viewed.common = ramp(Spread::kReflect);
     viewed.start = {5, 5};
@@ -691,7 +715,9 @@ TEST(GlPaint, DitherStaysWithinOneLevel) {
             }
         }
         const double exact =
-            255.0 * static_cast<double>(sample_ramp(stops, static_cast<float>(cx + 2) / 128.0f).r);
+            255.0 *
+            static_cast<double>(
+                sample_ramp(stops, static_cast<float>(cx + 2) / 128.0f, g.common.interpolation).r);
         err_flat += std::abs(sf / 16 - exact);
         err_dither += std::abs(sd / 16 - exact);
     }

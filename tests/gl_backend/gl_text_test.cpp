@@ -4,6 +4,7 @@
 // Sans from fonts-dejavu-core (installed in CI; the tests skip without it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "gl_plan.h"
 #include "gl_text.h"
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/gl_backend/gl_renderer.h"
@@ -311,6 +313,49 @@ TEST(GlTextPlan, FullPageFlushesClearsAndContinues) {
     ASSERT_TRUE(up.has_value());
     EXPECT_EQ(up->width * up->height, static_cast<int>(up->pixels.size()));
     EXPECT_FALSE(cache.take_upload().has_value());
+}
+
+// Software GL's composited text (gl_plan.cpp add_atlas_text_cpu) covers only the blocks its
+// glyph boxes touch: two glyphs 280 px apart in one run must not cover the span between them
+// (the full-width bands before this shaded it all, ~80% of text_bench's frame time).
+TEST(GlTextPlan, CpuTextCoversOnlyTheGlyphs) {
+    REQUIRE_DEJAVU();
+    ASSERT_NE(dejavu(), nullptr);
+    text::ShapeOptions o;
+    o.size_px = 14.0f;
+    text::GlyphRun glyphs = text::shape(dejavu(), "HH", o);
+    ASSERT_EQ(glyphs.glyphs.size(), 2u);
+    glyphs.glyphs[0].advance.x += 280.0f;  // the second H 280 px further right
+    TextRun run = make_text_run(glyphs, Point{10.3f, 40.6f});
+    run.fill = FillStyle{SolidPaint{Color::black()}, FillRule::kNonZero, 1.0f};
+    Scene scene;
+    scene.width = 320;
+    scene.height = 200;
+    scene.root.children.push_back(Node{std::move(run)});
+    gl::Plan plan;
+    gl::PlanConfig config;
+    config.cpu_mask = true;
+    gl::build_plan(scene, options(TextMode::kAtlas), plan, config);
+    double area = 0.0;
+    int quads = 0;
+    for (std::size_t i = 0; i + 6 <= plan.vertices.size(); i += 6) {
+        const gl::Vertex& a = plan.vertices[i];
+        if (a.mode != static_cast<float>(gl::Mode::kAtlasCoverage)) continue;
+        float x0 = a.x, x1 = a.x, y0 = a.y, y1 = a.y;
+        for (std::size_t k = i; k < i + 6; ++k) {
+            x0 = std::min(x0, plan.vertices[k].x);
+            x1 = std::max(x1, plan.vertices[k].x);
+            y0 = std::min(y0, plan.vertices[k].y);
+            y1 = std::max(y1, plan.vertices[k].y);
+        }
+        area += static_cast<double>((x1 - x0) * (y1 - y0));
+        ++quads;
+    }
+    EXPECT_GE(quads, 2);  // at least one per glyph
+    // An H of 14 px is ~10 × 11 px: per glyph at most 2 bands of 16 rows × (10 + 2 × 4 px
+    // block rounding + the 8 px joinable gap) — far below the 280 px between them.
+    EXPECT_GT(area, 2.0 * 8.0 * 10.0);
+    EXPECT_LE(area, 2.0 * 2.0 * 16.0 * 28.0);
 }
 
 TEST(TextRunScene, OutlineAndShape) {

@@ -90,6 +90,8 @@ TEST(SvgGradient, BoundingBoxDefaultsMapOntoTheBox) {
                                   "height='50' fill='url(#g)'/>");
     const auto& g = fill_as<LinearGradient>(doc);
     EXPECT_EQ(g.common.units, PaintUnits::kUserSpace);  // resolved by the reader
+    // SVG stops interpolate straight, as browsers and resvg do (not the library default).
+    EXPECT_EQ(g.common.interpolation, ColorInterpolation::kStraight);
     // Defaults x1 = 0, x2 = 100 %: across the box.
     expect_point(g.common.transform.map(g.start), {10, 20});
     expect_point(g.common.transform.map(g.end), {110, 20});

@@ -432,11 +432,15 @@ std::uint32_t cubic_chain_segments(const QuadChain& chain) {
 std::uint32_t flatten_cubic_chain(const QuadChain& chain, std::vector<Point>* out) {
     const std::uint32_t n = cubic_chain_segments(chain);
     const std::size_t mark = out != nullptr ? out->size() : 0;
+    // At the segment cap the tolerance cannot be met anyway (absurd device sizes), so the
+    // uniform placement is kept unchecked: the secant walk would run 65536 searches of up to
+    // ~60 chord checks each, tens of seconds for one curve (a circle under scale(1e30)).
+    const bool capped = n >= static_cast<std::uint32_t>(kMaxSegments);
     bool ok = true;
     ChainPos prev{0, 0.0};
     Vec2 prev_pt = chain.quads[0].p[0];
     const auto check = [&](ChainPos pos, Vec2 pt) {
-        ok = chord_error(chain, prev, prev_pt, pos, pt) <= chain.budget;
+        ok = capped || chord_error(chain, prev, prev_pt, pos, pt) <= chain.budget;
         if (out != nullptr) out->push_back(bezier::to_point(pt));
         prev = pos;
         prev_pt = pt;

@@ -16,14 +16,21 @@ namespace vellum {
 /// and equal offsets (hard transitions) are kept.
 std::vector<ColorStop> normalize_stops(std::span<const ColorStop> stops);
 
-/// Maps a ramp parameter onto [0, 1] by the spread rule. NaN stays NaN.
+/// Applies the spread rule to a ramp parameter: repeat and reflect map it onto [0, 1]; pad
+/// keeps it, and so does an infinite t under any rule (it runs towards one end, so it pads),
+/// for sample_ramp to pad: clamping here would give t < 0 the last of several stops at
+/// offset 0 instead of the first. NaN stays NaN.
 float apply_spread(float t, Spread spread);
 
-/// The premultiplied colour of normalised `stops` at t in [0, 1] (t outside is clamped):
-/// interpolated between the premultiplied neighbours; before the first stop its colour, after
-/// the last the last; at an offset several stops share, the last of them from the right side.
-/// Empty stops: transparent.
-PremulColor sample_ramp(std::span<const ColorStop> stops, float t);
+/// The premultiplied colour of normalised `stops` at t, interpolated between the neighbouring
+/// stops as `interpolation` says (kStraight: straight RGBA, premultiplied after). t before the
+/// first stop's offset (t < 0 included) gives the first stop, even when several share that
+/// offset; t past the last offset the last stop; t at an offset several stops share, the last
+/// of them (the right side of the hard transition), so t = 0 exactly takes the last of the
+/// stops at offset 0. NaN: the first stop. Empty stops: transparent. The GL shader and Cairo
+/// (pixman) follow the same rules.
+PremulColor sample_ramp(std::span<const ColorStop> stops, float t,
+                        ColorInterpolation interpolation);
 
 /// The ramp parameter at `p`, given in the gradient's own space (user space mapped through the
 /// inverse of GradientCommon::transform, units already resolved), before spread. nullopt where

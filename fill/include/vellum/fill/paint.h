@@ -48,12 +48,26 @@ struct ColorStop {
     friend bool operator==(const ColorStop&, const ColorStop&) = default;
 };
 
+/// How a gradient's colour is interpolated between two stops.
+enum class ColorInterpolation : std::uint8_t {
+    /// Between the premultiplied stop colours (issue #4's rule: a transparent stop adds no
+    /// colour of its own, so transparent → red never darkens). Default.
+    kPremultiplied,
+    /// Between the straight (non-premultiplied) RGBA stop colours, then premultiplied: what
+    /// every SVG renderer does (Chrome/Skia, Firefox, resvg, librsvg; SVG 1.1 does not say
+    /// premultiplied), so transparent white → black passes through grey.
+    kStraight,
+};
+
 /// What every gradient has: the ramp and how it maps to the plane.
 struct GradientCommon {
     /// In document order. Renderers use normalize_stops() of these (fill/gradient.h): offsets
-    /// clamped to [0, 1] and made non-decreasing, as SVG says. Colours are interpolated
-    /// premultiplied. No stops: the paint draws nothing; one stop: its colour everywhere.
+    /// clamped to [0, 1] and made non-decreasing, as SVG says. Colours are interpolated as
+    /// `interpolation` says. No stops: the paint draws nothing; one stop: its colour
+    /// everywhere.
     std::vector<ColorStop> stops;
+    /// Default: kPremultiplied (the library's rule); the SVG reader sets kStraight.
+    ColorInterpolation interpolation = ColorInterpolation::kPremultiplied;
     /// Default: kPad.
     Spread spread = Spread::kPad;
     /// Maps the gradient's own coordinates (after `units`) to the painted shape's user space
