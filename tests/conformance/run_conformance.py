@@ -20,7 +20,11 @@ def main():
     p.add_argument('--shared', required=True, help='the shared/ folder')
     p.add_argument('--vellum', required=True, help='the vellum executable')
     p.add_argument('--backend', default='cairo', choices=['cairo', 'gl'])
-    p.add_argument('--set', default='geom', help='a set name under conformance/sets/')
+    p.add_argument('--set', default='geom',
+                   help="a set name under conformance/sets/, or 'in-scope' for every test the "
+                        "manifest marks in_scope=yes")
+    p.add_argument('--set-minimum', action='append', default=[], metavar='SET=N',
+                   help='also require N matches among the ids of sets/SET.txt (repeatable)')
     p.add_argument('--min-matches', type=int, required=True)
     p.add_argument('--workdir', required=True, help='where renders, the TSV and diffs go')
     p.add_argument('--jobs', type=int, default=2)
@@ -28,7 +32,10 @@ def main():
 
     conformance = os.path.join(args.shared, 'conformance')
     compare = os.path.join(conformance, 'compare.py')
-    ids = os.path.join(conformance, 'sets', args.set + '.txt')
+    # 'in-scope' lets compare.py take the manifest's in_scope=yes rows itself (--scope in).
+    whole = args.set == 'in-scope'
+    ids = (os.path.join(conformance, 'resvg', 'manifest.tsv') if whole else
+           os.path.join(conformance, 'sets', args.set + '.txt'))
     if not (os.path.isfile(compare) and os.path.isfile(ids)):
         print('SKIP: %s not found (no shared conformance corpus here)' % compare)
         return SKIP_CODE
@@ -44,7 +51,8 @@ def main():
     os.makedirs(args.workdir, exist_ok=True)
     tsv = os.path.join(args.workdir, 'results.tsv')
     diffdir = os.path.join(args.workdir, 'diff')
-    cmd = [sys.executable, compare, '--jobs', str(args.jobs), '--ids', ids, '--tsv', tsv,
+    selection = ['--scope', 'in'] if whole else ['--ids', ids]
+    cmd = [sys.executable, compare, '--jobs', str(args.jobs)] + selection + ['--tsv', tsv,
            '--outdir', os.path.join(args.workdir, 'out'), '--diffdir', diffdir,
            '--render', render]
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -53,7 +61,7 @@ def main():
         print('compare.py failed with exit code %d' % proc.returncode)
         return 1
 
-    matches, total, failing = 0, 0, []
+    matches, total, failing, matched_ids = 0, 0, [], set()
     with open(tsv) as f:
         cols = f.readline().rstrip('\n').split('\t')
         for line in f:
@@ -65,6 +73,7 @@ def main():
                 ok = False  # No output or a failed comparison.
             if ok:
                 matches += 1
+                matched_ids.add(row.get('id'))
             else:
                 failing.append('%s (fuzz10_pct=%s mae=%s %s)' % (
                     row.get('id'), row.get('fuzz10_pct'), row.get('mae'), row.get('error', '')))
@@ -72,7 +81,15 @@ def main():
         args.set, args.backend, matches, total, args.min_matches, diffdir))
     for f in failing:
         print('  not matching: ' + f)
-    return 0 if matches >= args.min_matches else 1
+    passed = matches >= args.min_matches
+    for spec in args.set_minimum:
+        name, _, minimum = spec.partition('=')
+        with open(os.path.join(conformance, 'sets', name + '.txt')) as f:
+            members = [l.strip() for l in f if l.strip() and not l.startswith('#')]
+        got = sum(1 for i in members if i in matched_ids)
+        print('  set %s: %d of %d match (minimum %s)' % (name, got, len(members), minimum))
+        passed = passed and got >= int(minimum)
+    return 0 if passed else 1
 
 
 if __name__ == '__main__':
