@@ -267,6 +267,17 @@ class SceneWalker {
     void draw_text(const TextRun& run) {
         std::optional<Shape> shape = run.as_shape();
         if (!shape) return;
+        // Past this device size FreeType refuses the face size and puts the context into an
+        // error state (and Cairo leaks on that path; found by cli_mutation: font-size
+        // 99999999999px): such runs are drawn from their own outline path, the same geometry.
+        constexpr double kMaxFreeTypePx = 16384.0;
+        cairo_matrix_t m;
+        cairo_get_matrix(cr_, &m);
+        const double scale = std::max(std::hypot(m.xx, m.yx), std::hypot(m.xy, m.yy));
+        if (!(static_cast<double>(run.size_px) * scale <= kMaxFreeTypePx)) {
+            draw_shape(*shape, nullptr);
+            return;
+        }
         if (shape->fill && cairo_detail::use_show_glyphs(run, options_.text_mode)) {
             if (shape->fill->opacity > 0.0f) {
                 cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
