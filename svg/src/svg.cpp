@@ -442,6 +442,17 @@ class Builder {
             // fallback above still gives the (empty) output its dimensions, as resvg does.
             root_group.children.clear();
         }
+        // A size derived through an extreme viewBox aspect (width 1e-46) can still pass float
+        // range (found by robustness_tests): an invalid size, so nothing is rendered, at the
+        // default size.
+        constexpr auto kMaxFloat = static_cast<double>(std::numeric_limits<float>::max());
+        if (!(*width <= kMaxFloat) || !(*height <= kMaxFloat)) {
+            warn(root, "viewBox",
+                 "the document size is out of range: the document is not rendered");
+            width = kDefaultSize;
+            height = kDefaultSize;
+            root_group.children.clear();
+        }
         out.scene.width = static_cast<float>(*width);
         out.scene.height = static_cast<float>(*height);
         out.diagnostics = std::move(diagnostics_);
