@@ -7,6 +7,7 @@ vellum_module(gl_backend
         src/gl_api.cpp
         src/gl_context.cpp
         src/gl_halftone.cpp
+        src/gl_objects.cpp
         src/gl_paint.cpp
         src/gl_plan.cpp
         src/gl_renderer.cpp

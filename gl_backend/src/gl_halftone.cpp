@@ -73,19 +73,6 @@ void main() {
 }
 )glsl";
 
-// A fresh texture on unit 15, which no shader samples (as gl_renderer.cpp's make_texture), so
-// making it cannot unbind a texture in use.
-GLuint make_texture(const Api& api) {
-    GLuint id = 0;
-    api.GenTextures(1, &id);
-    api.ActiveTexture(GL_TEXTURE0 + 15);
-    api.BindTexture(GL_TEXTURE_2D, id);
-    // texelFetch only; nearest keeps it complete without mips (and integer textures need it).
-    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    return id;
-}
-
 // |C|, |S| ≤ 2^23 / 2 for cells ≥ 2 px, so the biased steps are ≥ 0 (and ≤ 2^23).
 constexpr std::int32_t kStepBias = 1 << 22;
 
@@ -93,77 +80,38 @@ constexpr std::int32_t kStepBias = 1 << 22;
 
 Status HalftonePass::build(const Api& api) {
     api_ = &api;
-    const std::array<std::pair<GLenum, const char*>, 2> stages = {{
-        {GL_VERTEX_SHADER, kHalftoneVertexShader},
-        {GL_FRAGMENT_SHADER, kHalftoneFragmentShader},
-    }};
-    std::array<GLuint, 2> shaders = {0, 0};
-    const auto drop_shaders = [&] {
-        for (GLuint id : shaders) {
-            if (id != 0) api.DeleteShader(id);
-        }
-    };
-    program_ = api.CreateProgram();
-    for (std::size_t i = 0; i < stages.size(); ++i) {
-        shaders[i] = api.CreateShader(stages[i].first);
-        api.ShaderSource(shaders[i], 1, &stages[i].second, nullptr);
-        api.CompileShader(shaders[i]);
-        GLint ok = 0;
-        api.GetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
-        if (ok == 0) {
-            char log[2048] = {};
-            api.GetShaderInfoLog(shaders[i], sizeof log, nullptr, log);
-            drop_shaders();
-            release();
-            return make_error(ErrorCode::kGl, std::string("halftone shader: ") + log);
-        }
-        api.AttachShader(program_, shaders[i]);
-    }
-    api.LinkProgram(program_);
-    // Attached shaders live on with the program; deleting them now frees them with it.
-    drop_shaders();
-    GLint linked = 0;
-    api.GetProgramiv(program_, GL_LINK_STATUS, &linked);
-    if (linked == 0) {
-        char log[2048] = {};
-        api.GetProgramInfoLog(program_, sizeof log, nullptr, log);
-        release();
-        return make_error(ErrorCode::kGl, std::string("halftone program: ") + log);
-    }
-    api.UseProgram(program_);
-    api.Uniform1i(api.GetUniformLocation(program_, "u_source"), 0);
-    api.Uniform1i(api.GetUniformLocation(program_, "u_table"), 1);
-    step_cos_location_ = api.GetUniformLocation(program_, "u_step_cos");
-    step_sin_location_ = api.GetUniformLocation(program_, "u_step_sin");
-    phase_u_location_ = api.GetUniformLocation(program_, "u_phase_u");
-    phase_v_location_ = api.GetUniformLocation(program_, "u_phase_v");
-    origin_x_location_ = api.GetUniformLocation(program_, "u_origin_x");
-    origin_y_location_ = api.GetUniformLocation(program_, "u_origin_y");
-    gray_location_ = api.GetUniformLocation(program_, "u_gray");
+    auto program = make_program(api, kHalftoneVertexShader, kHalftoneFragmentShader, "halftone");
+    if (!program) return program.error();
+    program_ = std::move(*program);
+    api.UseProgram(program_.id());
+    api.Uniform1i(api.GetUniformLocation(program_.id(), "u_source"), 0);
+    api.Uniform1i(api.GetUniformLocation(program_.id(), "u_table"), 1);
+    step_cos_location_ = api.GetUniformLocation(program_.id(), "u_step_cos");
+    step_sin_location_ = api.GetUniformLocation(program_.id(), "u_step_sin");
+    phase_u_location_ = api.GetUniformLocation(program_.id(), "u_phase_u");
+    phase_v_location_ = api.GetUniformLocation(program_.id(), "u_phase_v");
+    origin_x_location_ = api.GetUniformLocation(program_.id(), "u_origin_x");
+    origin_y_location_ = api.GetUniformLocation(program_.id(), "u_origin_y");
+    gray_location_ = api.GetUniformLocation(program_.id(), "u_gray");
 
     // The table both implementations read (halftone_table), uploaded once.
-    table_ = make_texture(api);
+    // (Nearest: integer textures need it.)
     api.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    api.TexImage2D(GL_TEXTURE_2D, 0, GL_R16UI, kHalftoneTableSize, 1, 0, GL_RED_INTEGER,
-                   GL_UNSIGNED_SHORT, halftone_table().data());
-    api.BindTexture(GL_TEXTURE_2D, 0);
-    api.GenVertexArrays(1, &vao_);
-    api.GenFramebuffers(1, &fbo_);
+    table_ = make_texture(api, kHalftoneTableSize, 1, GL_R16UI, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
+                          halftone_table().data());
+    vao_ = make_vertex_array(api);
+    fbo_ = make_framebuffer(api);
     return Ok{};
 }
 
 Status HalftonePass::ensure_target(int width, int height) {
-    if (texture_ != 0 && width == width_ && height == height_) return Ok{};
+    if (texture_.id() != 0 && width == width_ && height == height_) return Ok{};
     const Api& api = *api_;
-    if (texture_ != 0) api.DeleteTextures(1, &texture_);
-    texture_ = make_texture(api);
-    api.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                   nullptr);
-    api.BindTexture(GL_TEXTURE_2D, 0);
+    texture_ = make_texture(api, width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
     width_ = width;
     height_ = height;
-    api.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+    api.BindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
     if (api.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         return make_error(ErrorCode::kGl, "incomplete framebuffer for the halftone pass");
     }
@@ -172,12 +120,12 @@ Status HalftonePass::ensure_target(int width, int height) {
 
 Result<GLuint> HalftonePass::run(const Api& api, GLuint source, int width, int height,
                                  const Halftone& halftone, int origin_x, int origin_y) {
-    if (program_ == 0) {
+    if (program_.id() == 0) {
         if (Status s = build(api); !s) return s.error();
     }
     if (Status s = ensure_target(width, height); !s) return s.error();
     const HalftoneScreen screen = halftone_screen(halftone);
-    api.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    api.BindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
     api.Viewport(0, 0, width, height);
     // Every fragment is written as computed: no blending, tests or masks in the way.
     api.Disable(GL_BLEND);
@@ -186,7 +134,7 @@ Result<GLuint> HalftonePass::run(const Api& api, GLuint source, int width, int h
     api.Disable(GL_SCISSOR_TEST);
     api.Disable(GL_CULL_FACE);
     api.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    api.UseProgram(program_);
+    api.UseProgram(program_.id());
     api.Uniform1i(step_cos_location_, screen.step_cos + kStepBias);
     api.Uniform1i(step_sin_location_, screen.step_sin + kStepBias);
     api.Uniform1i(phase_u_location_, screen.phase_u);
@@ -197,25 +145,18 @@ Result<GLuint> HalftonePass::run(const Api& api, GLuint source, int width, int h
     api.ActiveTexture(GL_TEXTURE0);
     api.BindTexture(GL_TEXTURE_2D, source);
     api.ActiveTexture(GL_TEXTURE0 + 1);
-    api.BindTexture(GL_TEXTURE_2D, table_);
-    api.BindVertexArray(vao_);
+    api.BindTexture(GL_TEXTURE_2D, table_.id());
+    api.BindVertexArray(vao_.id());
     api.DrawArrays(GL_TRIANGLES, 0, 3);
     // Unbound again so the next frame, which draws into `source`, never has it on a unit.
     api.BindTexture(GL_TEXTURE_2D, 0);
     api.ActiveTexture(GL_TEXTURE0);
     api.BindTexture(GL_TEXTURE_2D, 0);
-    return fbo_;
+    return fbo_.id();
 }
 
 void HalftonePass::release() {
-    if (api_ == nullptr) return;
-    const Api& api = *api_;
-    if (texture_ != 0) api.DeleteTextures(1, &texture_);
-    if (table_ != 0) api.DeleteTextures(1, &table_);
-    if (fbo_ != 0) api.DeleteFramebuffers(1, &fbo_);
-    if (vao_ != 0) api.DeleteVertexArrays(1, &vao_);
-    if (program_ != 0) api.DeleteProgram(program_);
-    program_ = table_ = texture_ = fbo_ = vao_ = 0;
+    for (Object* o : {&program_, &table_, &texture_, &fbo_, &vao_}) o->reset();
     width_ = height_ = 0;
     api_ = nullptr;
 }

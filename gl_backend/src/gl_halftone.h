@@ -6,20 +6,16 @@
 // same threshold table as a texture), so its output is byte for byte apply_halftone's.
 
 #include "gl_api.h"
+#include "gl_objects.h"
 #include "vellum/base/result.h"
 #include "vellum/image/halftone.h"
 
 namespace vellum::gl {
 
 /// The pass's GL objects, made on first use and kept between frames of the same size. The
-/// owner deletes them (release) with its context current.
+/// owner destroys the pass (or calls release) with its context current.
 class HalftonePass {
   public:
-    HalftonePass() = default;
-    HalftonePass(const HalftonePass&) = delete;
-    HalftonePass& operator=(const HalftonePass&) = delete;
-    ~HalftonePass() { release(); }
-
     /// Screens `source`, a `width` × `height` premultiplied RGBA8 texture, into the pass's own
     /// target and returns that target's framebuffer, to read back. `origin_x`, `origin_y`: the
     /// device position of the source's pixel (0, 0) (bands and tiles), ≥ 0. `halftone` must be on
@@ -37,11 +33,11 @@ class HalftonePass {
     Status ensure_target(int width, int height);
 
     const Api* api_ = nullptr;
-    GLuint program_ = 0;
-    GLuint table_ = 0;    // R16UI, kHalftoneTableSize × 1
-    GLuint texture_ = 0;  // RGBA8 output
-    GLuint fbo_ = 0;
-    GLuint vao_ = 0;  // empty: the triangle comes from gl_VertexID
+    Object program_;
+    Object table_;    // R16UI, kHalftoneTableSize × 1
+    Object texture_;  // RGBA8 output
+    Object fbo_;
+    Object vao_;  // empty: the triangle comes from gl_VertexID
     int width_ = 0;
     int height_ = 0;
     GLint step_cos_location_ = -1;

@@ -552,12 +552,8 @@ void PaintTextures::begin_frame() {
 }
 
 void PaintTextures::release() {
-    if (api_ != nullptr) {
-        for (GLuint* id : {&table_texture_, &array_texture_}) {
-            if (*id != 0) api_->DeleteTextures(1, id);
-            *id = 0;
-        }
-    }
+    table_texture_.reset();
+    array_texture_.reset();
     table_rows_ = 0;
     uploaded_ = 0;
     array_images_ = {};
@@ -566,14 +562,13 @@ void PaintTextures::release() {
 
 Status PaintTextures::bind(const Api& api, const PaintTable& table, int max_size) {
     Status s = upload_and_bind(api, table, max_size);
-    // Leave the scratch unit active (gl_renderer.cpp's make_texture uses it too), so a texture
-    // bound later without choosing a unit cannot replace the paint table or the images.
-    api.ActiveTexture(GL_TEXTURE0 + 15);
+    // Leave the scratch unit active (gl_objects.h), so a texture bound later without choosing a
+    // unit cannot replace the paint table or the images.
+    api.ActiveTexture(kScratchUnit);
     return s;
 }
 
 Status PaintTextures::upload_and_bind(const Api& api, const PaintTable& table, int max_size) {
-    api_ = &api;
     const std::size_t texels = table.texels.size() / 4;
     const auto width = static_cast<std::size_t>(kPaintTableWidth);
     const auto rows = static_cast<int>((texels + width - 1) / width);
@@ -585,17 +580,13 @@ Status PaintTextures::upload_and_bind(const Api& api, const PaintTable& table, i
         // Doubling, so a frame reallocates a few times at most; a new texture starts empty,
         // so everything is uploaded again.
         const int capacity = std::min(std::max({rows, 2 * table_rows_, 16}), max_size);
-        if (table_texture_ != 0) api.DeleteTextures(1, &table_texture_);
-        api.GenTextures(1, &table_texture_);
-        api.BindTexture(GL_TEXTURE_2D, table_texture_);
-        api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        api.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kPaintTableWidth, capacity, 0, GL_RGBA,
-                       GL_FLOAT, nullptr);
+        table_texture_ =
+            make_texture(api, kPaintTableWidth, capacity, GL_RGBA32F, GL_RGBA, GL_FLOAT);
+        api.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kPaintTableUnit));
         table_rows_ = capacity;
         uploaded_ = 0;
     }
-    api.BindTexture(GL_TEXTURE_2D, table_texture_);
+    api.BindTexture(GL_TEXTURE_2D, table_texture_.id());
     if (texels > uploaded_) {
         // From the start of the row holding the first new texel: whole rows, then the rest.
         const std::size_t first_row = uploaded_ / width;
@@ -627,8 +618,8 @@ Status PaintTextures::upload_and_bind(const Api& api, const PaintTable& table, i
     }
     const bool need_mips = table.mip_slots != 0;
     if (layers == 0) return Ok{};
-    if (same && array_texture_ != 0 && (array_mipmapped_ || !need_mips)) {
-        api.BindTexture(GL_TEXTURE_2D_ARRAY, array_texture_);
+    if (same && array_texture_.id() != 0 && (array_mipmapped_ || !need_mips)) {
+        api.BindTexture(GL_TEXTURE_2D_ARRAY, array_texture_.id());
         return Ok{};
     }
     if (w > max_size || h > max_size) {
@@ -636,9 +627,10 @@ Status PaintTextures::upload_and_bind(const Api& api, const PaintTable& table, i
     }
     // A new array (the last one may still be read by queued draws): each slot's image at its
     // layer's top-left corner; the rest zero, as mip levels average it in at the image edges.
-    if (array_texture_ != 0) api.DeleteTextures(1, &array_texture_);
-    api.GenTextures(1, &array_texture_);
-    api.BindTexture(GL_TEXTURE_2D_ARRAY, array_texture_);
+    GLuint id = 0;
+    api.GenTextures(1, &id);
+    array_texture_ = Object(&api, Object::Kind::kTexture, id);
+    api.BindTexture(GL_TEXTURE_2D_ARRAY, id);
     api.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER,
                       need_mips ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST);
     api.TexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);

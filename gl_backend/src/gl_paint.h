@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "gl_api.h"
+#include "gl_objects.h"
 #include "vellum/base/result.h"
 #include "vellum/fill/paint.h"
 #include "vellum/image/pixmap.h"
@@ -182,27 +183,22 @@ AddPaint add_paint(PaintTable& table, const Paint& paint, float opacity, const T
 /// they cannot be reused meanwhile).
 class PaintTextures {
   public:
-    PaintTextures() = default;
-    PaintTextures(const PaintTextures&) = delete;
-    PaintTextures& operator=(const PaintTextures&) = delete;
-    ~PaintTextures() { release(); }
-
     /// For a new frame: drops the image cache and the uploaded part of the table.
     void begin_frame();
     /// Uploads what `table` gained since the last call and the slot images, and binds them to
     /// their units.
     Status bind(const Api& api, const PaintTable& table, int max_size);
-    /// Deletes every texture (the context must be current).
+    /// Deletes every texture (the context must be current; destroying the object does the
+    /// same).
     void release();
 
   private:
     Status upload_and_bind(const Api& api, const PaintTable& table, int max_size);
 
-    const Api* api_ = nullptr;
-    GLuint table_texture_ = 0;
+    Object table_texture_;
     int table_rows_ = 0;        // rows allocated
     std::size_t uploaded_ = 0;  // texels uploaded this frame
-    GLuint array_texture_ = 0;
+    Object array_texture_;
     std::array<std::shared_ptr<const Pixmap>, kImageSlots> array_images_;  // its layers
     bool array_mipmapped_ = false;
 };

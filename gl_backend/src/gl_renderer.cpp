@@ -18,6 +18,7 @@
 #include "gl_api.h"
 #include "gl_context.h"
 #include "gl_halftone.h"
+#include "gl_objects.h"
 #include "gl_plan.h"
 #include "gl_shaders.h"
 #include "vellum/image/png.h"
@@ -28,107 +29,10 @@ namespace {
 
 using gl::Api;
 
-// One owned GL object of any kind, deleted through the loaded table (RAII, move-only).
-class Object {
-  public:
-    enum class Kind : std::uint8_t {
-        kNone,
-        kTexture,
-        kRenderbuffer,
-        kFramebuffer,
-        kBuffer,
-        kVertexArray,
-        kProgram,
-        kShader
-    };
-    Object() = default;
-    Object(const Api* api, Kind kind, GLuint id) : api_(api), kind_(kind), id_(id) {}
-    Object(Object&& o) noexcept : api_(o.api_), kind_(o.kind_), id_(std::exchange(o.id_, 0)) {}
-    Object& operator=(Object&& o) noexcept {
-        if (this != &o) {
-            reset();
-            api_ = o.api_;
-            kind_ = o.kind_;
-            id_ = std::exchange(o.id_, 0);
-        }
-        return *this;
-    }
-    Object(const Object&) = delete;
-    Object& operator=(const Object&) = delete;
-    ~Object() { reset(); }
-
-    GLuint id() const { return id_; }
-
-    void reset() {
-        if (id_ == 0 || api_ == nullptr) return;
-        switch (kind_) {
-            case Kind::kTexture:
-                api_->DeleteTextures(1, &id_);
-                break;
-            case Kind::kRenderbuffer:
-                api_->DeleteRenderbuffers(1, &id_);
-                break;
-            case Kind::kFramebuffer:
-                api_->DeleteFramebuffers(1, &id_);
-                break;
-            case Kind::kBuffer:
-                api_->DeleteBuffers(1, &id_);
-                break;
-            case Kind::kVertexArray:
-                api_->DeleteVertexArrays(1, &id_);
-                break;
-            case Kind::kProgram:
-                api_->DeleteProgram(id_);
-                break;
-            case Kind::kShader:
-                api_->DeleteShader(id_);
-                break;
-            case Kind::kNone:
-                break;
-        }
-        id_ = 0;
-    }
-
-  private:
-    const Api* api_ = nullptr;
-    Kind kind_ = Kind::kNone;
-    GLuint id_ = 0;
-};
-
-Object make_texture(const Api& api, int width, int height, GLint internal_format, GLenum format,
-                    GLenum type) {
-    GLuint id = 0;
-    api.GenTextures(1, &id);
-    // On a unit no shader samples, so a texture made mid-chunk cannot unbind one in use (the
-    // paint units, gl_paint.h); StateCache sets the active unit before each bind anyway.
-    api.ActiveTexture(GL_TEXTURE0 + 15);
-    api.BindTexture(GL_TEXTURE_2D, id);
-    // Read only with texelFetch; nearest filtering keeps the texture complete without mips.
-    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    api.TexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
-    api.BindTexture(GL_TEXTURE_2D, 0);
-    return Object(&api, Object::Kind::kTexture, id);
-}
-
-Object make_renderbuffer(const Api& api, int width, int height, int samples, GLenum format) {
-    GLuint id = 0;
-    api.GenRenderbuffers(1, &id);
-    api.BindRenderbuffer(GL_RENDERBUFFER, id);
-    if (samples > 1) {
-        api.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
-    } else {
-        api.RenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-    }
-    api.BindRenderbuffer(GL_RENDERBUFFER, 0);
-    return Object(&api, Object::Kind::kRenderbuffer, id);
-}
-
-Object make_framebuffer(const Api& api) {
-    GLuint id = 0;
-    api.GenFramebuffers(1, &id);
-    return Object(&api, Object::Kind::kFramebuffer, id);
-}
+using gl::make_framebuffer;
+using gl::make_renderbuffer;
+using gl::make_texture;
+using gl::Object;
 
 // A colour target (the output or a layer): single-sampled texture, or a multisampled
 // renderbuffer plus a resolve texture; with a stencil in the stencil modes.
@@ -331,21 +235,6 @@ struct GlRenderer::Impl {
     static constexpr int kMaxPatternDepth = 4;
     int pattern_depth = 0;
 
-    Result<GLuint> compile(GLenum type, const char* source, Object& out) {
-        const GLuint id = api.CreateShader(type);
-        out = Object(&api, Object::Kind::kShader, id);
-        api.ShaderSource(id, 1, &source, nullptr);
-        api.CompileShader(id);
-        GLint ok = 0;
-        api.GetShaderiv(id, GL_COMPILE_STATUS, &ok);
-        if (!ok) {
-            char log[2048] = {};
-            api.GetShaderInfoLog(id, sizeof log, nullptr, log);
-            return make_error(ErrorCode::kGl, std::string("shader compile failed: ") + log);
-        }
-        return id;
-    }
-
     Status init() {
         if (Status s = context->make_current(); !s) return s;
         if (std::string missing = gl::load_api(context->get_proc(), api); !missing.empty()) {
@@ -382,11 +271,8 @@ struct GlRenderer::Impl {
         }
 
         // No program yet: each is compiled for the modes of the first frame that needs it.
-        GLuint id = 0;
-        api.GenVertexArrays(1, &id);
-        vao = Object(&api, Object::Kind::kVertexArray, id);
-        api.GenBuffers(1, &id);
-        vbo = Object(&api, Object::Kind::kBuffer, id);
+        vao = gl::make_vertex_array(api);
+        vbo = gl::make_buffer(api);
         api.BindVertexArray(vao.id());
         api.BindBuffer(GL_ARRAY_BUFFER, vbo.id());
         const auto stride = static_cast<GLsizei>(sizeof(gl::Vertex));
@@ -415,27 +301,19 @@ struct GlRenderer::Impl {
         Object& vs = gl::uses_paint(modes) ? paint_vertex_shader : vertex_shader;
         if (vs.id() == 0) {
             const std::string vertex_source = gl::vertex_shader(modes);
-            auto v = compile(GL_VERTEX_SHADER, vertex_source.c_str(), vs);
+            auto v = gl::make_shader(api, GL_VERTEX_SHADER, vertex_source.c_str(), "vertex");
             if (!v) return v.error();
+            vs = std::move(*v);
         }
-        Object fs;
         const std::string source = gl::fragment_shader(modes);
-        auto f = compile(GL_FRAGMENT_SHADER, source.c_str(), fs);
-        if (!f) return f.error();
+        auto fs = gl::make_shader(api, GL_FRAGMENT_SHADER, source.c_str(), "fragment");
+        if (!fs) return fs.error();
+        auto linked = gl::link_program(api, {vs.id(), fs->id()}, "renderer");
+        if (!linked) return linked.error();
         Program p;
         p.modes = modes;
-        p.program = Object(&api, Object::Kind::kProgram, api.CreateProgram());
+        p.program = std::move(*linked);
         const GLuint id = p.program.id();
-        api.AttachShader(id, vs.id());
-        api.AttachShader(id, fs.id());
-        api.LinkProgram(id);
-        GLint linked = 0;
-        api.GetProgramiv(id, GL_LINK_STATUS, &linked);
-        if (!linked) {
-            char log[2048] = {};
-            api.GetProgramInfoLog(id, sizeof log, nullptr, log);
-            return make_error(ErrorCode::kGl, std::string("program link failed: ") + log);
-        }
         api.UseProgram(id);
         p.size_location = api.GetUniformLocation(id, "u_size");
         // Samplers a specialised shader dropped have location −1, which GL ignores.
