@@ -10,6 +10,9 @@
 // shaded pixel (2/3 of it the coverage fetch) and its "linear" fast path for textured
 // rectangles does not engage on 22.3 (standalone OSMesa tests: LP_PERF=no_rast_linear changed
 // nothing, for blit, modulate and fixed-function shaders into B8G8R8A8 and R8G8B8A8 targets).
+// BM_Text20k_Floor times the least any GL design must spend on the frame here (GlFloor: the
+// inked 4 × 4 blocks shaded with one coverage fetch each, clear, readback, nothing planned):
+// ~1.2× faster than cairo_show_glyphs on llvmpipe, so 2× needs hardware GL.
 // The work budget's estimate (scene/work_budget.h) runs in both renderers' frames:
 // BM_Text20k_WorkBudget times it, budget_off:1 leaves it out. Each frame is whole: planning or
 // Cairo's walk, drawing and readback into a Pixmap. Fonts: Debian's fonts-dejavu-core.
@@ -29,7 +32,10 @@
 #include <string>
 #include <utility>
 
-#include "gl_plan.h"  // the planner alone (BM_Text20k_Plan), through gl_backend_internal
+#include "gl_api.h"  // GlFloor's own GL, through gl_backend_internal
+#include "gl_context.h"
+#include "gl_objects.h"
+#include "gl_plan.h"  // the planner alone (BM_Text20k_Plan)
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/gl_backend/gl_renderer.h"
 #include "vellum/scene/scene.h"
@@ -398,6 +404,232 @@ BENCHMARK(BM_Text20k_Ratio)
     ->Arg(0)
     ->Arg(1)
     ->ArgName("budget_off")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+// The least GL work any atlas-text design must do for this frame on this context, as a
+// renderer: clear, shade every 4 × 4 pixel block holding ink (llvmpipe shades whole blocks),
+// read back. The blocks come from Cairo's frame of the scene, joined into spans on 16-row bands
+// as the renderer's strips are (gl_plan.cpp close_strip; the cheapest geometry measured: 4-row
+// spans cost ~1.4× and one full-frame quad ~1.2× here). kCoverage reads each pixel's
+// premultiplied colour × coverage from a texture (one texelFetch, no arithmetic) and blends:
+// every design must bring per-pixel coverage to the fragment, and one fetch is the cheapest
+// way found (R8 × colour, texture() and rectangle textures cost more). kSolid writes a
+// constant without blending: no design shades those blocks for less. No planning, glyph
+// lookup or upload is timed, so the real frame costs more than either.
+class GlFloor final : public vellum::Renderer {
+  public:
+    enum class Fragment { kSolid, kCoverage };
+
+    // `reference`: Cairo's frame of the scene (ink wherever it is not white).
+    static vellum::Result<std::unique_ptr<GlFloor>> create(const vellum::Pixmap& reference,
+                                                           Fragment fragment) {
+        auto context = vellum::gl::create_context(vellum::GlContextKind::kOsMesa);
+        if (!context) return context.error();
+        std::unique_ptr<GlFloor> f(new GlFloor);
+        f->context_ = std::move(context.value());
+        if (vellum::Status s = f->init(reference, fragment); !s) return s.error();
+        return f;
+    }
+
+    ~GlFloor() override {
+        if (!context_ || !context_->make_current()) return;
+        for (vellum::gl::Object* o : {&program_, &texels_, &target_, &fbo_, &vao_, &vbo_}) {
+            o->reset();
+        }
+    }
+
+    vellum::Result<vellum::Pixmap> render(const vellum::Scene&,
+                                          const vellum::RenderOptions&) override {
+        if (vellum::Status s = context_->make_current(); !s) return s.error();
+        const vellum::gl::Api& api = api_;
+        api.BindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+        api.Viewport(0, 0, width_, height_);
+        api.ClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+        api.Clear(GL_COLOR_BUFFER_BIT);
+        api.UseProgram(program_.id());
+        api.ActiveTexture(GL_TEXTURE0);
+        api.BindTexture(GL_TEXTURE_2D, texels_.id());
+        api.BindVertexArray(vao_.id());
+        api.DrawArrays(GL_TRIANGLES, 0, vertex_count_);
+        vellum::Pixmap out(width_, height_);
+        api.PixelStorei(GL_PACK_ALIGNMENT, 4);
+        api.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+        return out;
+    }
+
+    // Pixels the spans shade.
+    double shaded_px() const { return shaded_px_; }
+
+  private:
+    GlFloor() = default;
+
+    vellum::Status init(const vellum::Pixmap& reference, Fragment fragment) {
+        using namespace vellum::gl;
+        if (vellum::Status s = context_->make_current(); !s) return s;
+        if (std::string missing = load_api(context_->get_proc(), api_); !missing.empty()) {
+            return vellum::make_error(vellum::ErrorCode::kGl, "missing " + missing);
+        }
+        const Api& api = api_;
+        width_ = reference.width();
+        height_ = reference.height();
+        target_ = make_texture(api, width_, height_, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+        fbo_ = make_framebuffer(api);
+        api.BindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+        api.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target_.id(),
+                                 0);
+        // The frame's text colour P (glyph_scene); Cairo drew out = P·a + (1 − a)·white, so
+        // a = (255 − out.g) / (255 − P.g) and the texel is (P·a, a): blended over white it gives
+        // Cairo's frame back.
+        constexpr float kInk[3] = {0.1f, 0.1f, 0.2f};
+        std::vector<std::uint8_t> texels(reference.pixels().size() * 4);
+        const int blocks_x = (width_ + 3) / 4;
+        const int bands = (height_ + 15) / 16;
+        std::vector<std::uint8_t> used(static_cast<std::size_t>(blocks_x * bands), 0);
+        for (int y = 0; y < height_; ++y) {
+            for (int x = 0; x < width_; ++x) {
+                const vellum::Rgba8 c = reference.at(x, y);
+                if (c.r == 255 && c.g == 255 && c.b == 255) continue;
+                used[static_cast<std::size_t>((y / 16) * blocks_x + x / 4)] = 1;
+                const float a =
+                    std::clamp((255.0f - c.g) / (255.0f * (1.0f - kInk[1])), 0.0f, 1.0f);
+                std::uint8_t* t =
+                    &texels[4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                                 static_cast<std::size_t>(x))];
+                for (int k = 0; k < 3; ++k)
+                    t[k] = static_cast<std::uint8_t>(std::lround(255.0f * kInk[k] * a));
+                t[3] = static_cast<std::uint8_t>(std::lround(255.0f * a));
+            }
+        }
+        texels_ =
+            make_texture(api, width_, height_, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        // Spans of used blocks per band, joined across gaps of up to 2 blocks (as close_strip).
+        std::vector<float> vertices;
+        for (int band = 0; band < bands; ++band) {
+            const std::uint8_t* row = used.data() + band * blocks_x;
+            for (int bx = 0; bx < blocks_x;) {
+                if (row[bx] == 0) {
+                    ++bx;
+                    continue;
+                }
+                const int start = bx;
+                int end = bx + 1;
+                for (int k = end; k < blocks_x && k <= end + 2; ++k) {
+                    if (row[k] != 0) end = k + 1;
+                }
+                bx = end;
+                const auto x0 = static_cast<float>(4 * start);
+                const auto x1 = static_cast<float>(std::min(width_, 4 * end));
+                const auto y0 = static_cast<float>(16 * band);
+                const auto y1 = static_cast<float>(std::min(height_, 16 * band + 16));
+                vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+                shaded_px_ += static_cast<double>((x1 - x0) * (y1 - y0));
+            }
+        }
+        vertex_count_ = static_cast<GLsizei>(vertices.size() / 2);
+        vao_ = make_vertex_array(api);
+        vbo_ = make_buffer(api);
+        api.BindVertexArray(vao_.id());
+        api.BindBuffer(GL_ARRAY_BUFFER, vbo_.id());
+        api.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                       vertices.data(), GL_STATIC_DRAW);
+        api.EnableVertexAttribArray(0);
+        api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+        constexpr const char* kVertex = R"glsl(#version 330 core
+layout(location = 0) in vec2 a_pos;
+uniform vec2 u_size;
+void main() { gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0); }
+)glsl";
+        constexpr const char* kCoverage = R"glsl(#version 330 core
+uniform sampler2D u_texels;
+layout(location = 0) out vec4 o_color;
+void main() { o_color = texelFetch(u_texels, ivec2(gl_FragCoord.xy), 0); }
+)glsl";
+        constexpr const char* kSolid = R"glsl(#version 330 core
+layout(location = 0) out vec4 o_color;
+void main() { o_color = vec4(0.1, 0.1, 0.2, 1.0); }
+)glsl";
+        auto program =
+            make_program(api, kVertex, fragment == Fragment::kSolid ? kSolid : kCoverage, "floor");
+        if (!program) return program.error();
+        program_ = std::move(*program);
+        api.UseProgram(program_.id());
+        api.Uniform2f(api.GetUniformLocation(program_.id(), "u_size"), static_cast<float>(width_),
+                      static_cast<float>(height_));
+        api.Uniform1i(api.GetUniformLocation(program_.id(), "u_texels"), 0);
+        if (fragment == Fragment::kSolid) {
+            api.Disable(GL_BLEND);
+        } else {
+            api.Enable(GL_BLEND);
+            api.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        }
+        return vellum::Ok{};
+    }
+
+    std::unique_ptr<vellum::gl::Context> context_;  // first: destroyed after the objects
+    vellum::gl::Api api_;
+    vellum::gl::Object target_, fbo_, texels_, program_, vao_, vbo_;
+    int width_ = 0, height_ = 0;
+    GLsizei vertex_count_ = 0;
+    double shaded_px_ = 0.0;
+};
+
+// GlFloor against cairo_show_glyphs, as BM_Text20k_Ratio times the renderer: `ratio` is the
+// most any GL design could reach on this context, so issue #5's target (atlas text ≥ 2× Cairo)
+// is out of reach wherever fragment:1 reports ratio < 2. fragment:1 also checks that it draws
+// the text: its frame is Cairo's within 2 levels (the rounding of a and P·a).
+void BM_Text20k_Floor(benchmark::State& state) {
+    Frame& f = frame();
+    if (!f.font) {
+        state.SkipWithError("needs DejaVu Sans");
+        return;
+    }
+    vellum::CairoRenderer cairo;
+    const vellum::RenderOptions o = frame_options(vellum::TextMode::kAtlas);
+    auto reference = cairo.render(f.scene, o);
+    if (!reference) {
+        state.SkipWithError(reference.error().message.c_str());
+        return;
+    }
+    const auto fragment = static_cast<GlFloor::Fragment>(state.range(0));
+    auto made = GlFloor::create(*reference, fragment);
+    if (!made) {
+        state.SkipWithError(made.error().message.c_str());
+        return;
+    }
+    GlFloor& floor = **made;
+    if (fragment == GlFloor::Fragment::kCoverage) {
+        auto drawn = floor.render(f.scene, o);
+        if (!drawn) {
+            state.SkipWithError(drawn.error().message.c_str());
+            return;
+        }
+        int worst = 0;
+        const auto a = drawn->pixels();
+        const auto b = reference->pixels();
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            worst = std::max({worst, std::abs(a[i].r - b[i].r), std::abs(a[i].g - b[i].g),
+                              std::abs(a[i].b - b[i].b), std::abs(a[i].a - b[i].a)});
+        }
+        if (worst > 2) {
+            state.SkipWithError(
+                ("the floor frame is not Cairo's: off by " + std::to_string(worst)).c_str());
+            return;
+        }
+    }
+    const BlockTimes t = time_in_blocks(state, floor, cairo, f.scene, o);
+    const auto n = static_cast<double>(state.iterations());
+    state.counters["floor_ms"] = 1e3 * t.a_s / n;
+    state.counters["cairo_show_glyphs_ms"] = 1e3 * t.b_s / n;
+    state.counters["ratio"] = t.a_s > 0.0 ? t.b_s / t.a_s : 0.0;
+    state.counters["floor_cpu_ms"] = 1e3 * t.a_cpu_s / n;
+    state.counters["shaded_px"] = floor.shaded_px();
+    state.SetLabel(fragment == GlFloor::Fragment::kSolid ? "solid" : "coverage");
+}
+BENCHMARK(BM_Text20k_Floor)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("fragment")
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 
