@@ -130,22 +130,24 @@ Scene gradients1k() {
             {0.0f, random_color(rng)}, {0.5f, random_color(rng)}, {1.0f, random_color(rng)}};
         common.spread = spreads[i % 3];
         const Point c{0.5f * (b.left + b.right), 0.5f * (b.top + b.bottom)};
-        Shape shape;
-        shape.path = std::make_shared<const Path>(path);
+        Paint paint;
         if (i % 2 == 0) {
             LinearGradient g;
             g.common = std::move(common);
             g.start = {b.left, b.top};
             g.end = {c.x, c.y + uniform(rng, 0, 30)};
-            shape.fill = FillStyle{g, FillRule::kNonZero, 0.9f};
+            paint = std::move(g);
         } else {
             RadialGradient g;
             g.common = std::move(common);
             g.center = c;
             g.radius = uniform(rng, 20, 50);
             g.focal = {c.x + uniform(rng, -10, 10), c.y + uniform(rng, -10, 10)};
-            shape.fill = FillStyle{g, FillRule::kNonZero, 0.9f};
+            paint = std::move(g);
         }
+        Shape shape;
+        shape.path = std::make_shared<const Path>(path);
+        shape.fill = FillStyle{std::move(paint), FillRule::kNonZero, 0.9f};
         canvas.draw(std::move(shape));
     }
     return canvas.finish();

@@ -166,8 +166,9 @@ class Collector {
                     collect(c, *s);
                 }
             } else if (c->type == XML_ELEMENT_NODE) {
+                // std::string first: GCC 12 warns falsely on "<" + string (-Wrestrict).
                 host_.warn(c, "",
-                           "<" + std::string(reinterpret_cast<const char*>(c->name)) +
+                           std::string("<") + reinterpret_cast<const char*>(c->name) +
                                "> inside text is not supported; skipped");
             }
         }

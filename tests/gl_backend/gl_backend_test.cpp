@@ -74,10 +74,11 @@ std::string worst_pixel(const Pixmap& ref, const Pixmap& out) {
     }
     if (best < 0) return "none";
     const Rgba8 a = ref.at(bx, by), b = out.at(bx, by);
-    return "(" + std::to_string(bx) + "," + std::to_string(by) + ") ref " + std::to_string(a.r) +
-           "/" + std::to_string(a.g) + "/" + std::to_string(a.b) + "/" + std::to_string(a.a) +
-           " out " + std::to_string(b.r) + "/" + std::to_string(b.g) + "/" + std::to_string(b.b) +
-           "/" + std::to_string(b.a);
+    // Built from a std::string, not "(" + string: GCC 12 warns falsely on that (-Wrestrict).
+    return std::string("(") + std::to_string(bx) + "," + std::to_string(by) + ") ref " +
+           std::to_string(a.r) + "/" + std::to_string(a.g) + "/" + std::to_string(a.b) + "/" +
+           std::to_string(a.a) + " out " + std::to_string(b.r) + "/" + std::to_string(b.g) + "/" +
+           std::to_string(b.b) + "/" + std::to_string(b.a);
 }
 
 class GlTest : public ::testing::TestWithParam<std::tuple<GlContextKind, Antialias>> {
