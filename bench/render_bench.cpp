@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_gl.h"
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/gl_backend/gl_renderer.h"
 #include "vellum/scene/canvas.h"
@@ -283,7 +284,7 @@ void run(benchmark::State& state, Renderer* renderer, const Scene* scene, Antial
 
 int main(int argc, char** argv) {
     using namespace vellum;
-    auto gl = GlRenderer::create(GlContextKind::kOsMesa);
+    auto gl = GlRenderer::create(bench::context_kind());
     if (!gl.ok()) {
         std::fprintf(stderr, "render_bench: %s\n", gl.error().message.c_str());
         return 1;

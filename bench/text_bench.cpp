@@ -16,6 +16,8 @@
 // The work budget's estimate (scene/work_budget.h) runs in both renderers' frames:
 // BM_Text20k_WorkBudget times it, budget_off:1 leaves it out. Each frame is whole: planning or
 // Cairo's walk, drawing and readback into a Pixmap. Fonts: Debian's fonts-dejavu-core.
+// VELLUM_BENCH_GL=egl draws the GL side through EGL (bench_gl.h): on a GPU the renderer plans
+// atlas text as kGlyph quads, and BM_Text20k_Plan/mode:2 times that plan alone.
 
 #include <benchmark/benchmark.h>
 
@@ -32,6 +34,7 @@
 #include <string>
 #include <utility>
 
+#include "bench_gl.h"
 #include "gl_api.h"  // GlFloor's own GL, through gl_backend_internal
 #include "gl_context.h"
 #include "gl_objects.h"
@@ -222,7 +225,7 @@ Frame& frame() {
 #endif
         Frame out;
         static std::unique_ptr<vellum::GlRenderer> gl;
-        if (auto made = vellum::GlRenderer::create(vellum::GlContextKind::kOsMesa)) {
+        if (auto made = vellum::GlRenderer::create(vellum::bench::context_kind())) {
             gl = std::move(made.value());
             out.gl = gl.get();
             std::fprintf(stderr, "GL: %s; cairo %s\n", gl->description().c_str(),
@@ -230,7 +233,7 @@ Frame& frame() {
         }
         static std::unique_ptr<vellum::GlRenderer> unmerged;
         setenv("VELLUM_GL_TEXT_MERGE", "0", 1);
-        if (auto made = vellum::GlRenderer::create(vellum::GlContextKind::kOsMesa)) {
+        if (auto made = vellum::GlRenderer::create(vellum::bench::context_kind())) {
             unmerged = std::move(made.value());
             out.gl_unmerged = unmerged.get();
         }
@@ -250,7 +253,7 @@ Frame& frame() {
 void BM_Text20k(benchmark::State& state) {
     Frame& f = frame();
     if (!f.font || f.gl == nullptr) {
-        state.SkipWithError("needs DejaVu Sans and an OSMesa context");
+        state.SkipWithError("needs DejaVu Sans and a GL context");
         return;
     }
     const auto which = static_cast<std::size_t>(state.range(0));
@@ -338,9 +341,11 @@ BlockTimes time_in_blocks(benchmark::State& state, vellum::Renderer& a, vellum::
     return times;
 }
 
-// The GL frame's planning alone, as software GL plans it (PlanConfig::cpu_mask: glyphs composed
-// on the CPU into coverage strips, gl_plan.cpp), without GL: the calling thread's share of
-// BM_Text20k/mode:0 besides the work budget, uploads and readback.
+// The GL frame's planning alone, without GL: the calling thread's share of BM_Text20k/mode:0
+// besides the work budget, uploads and readback. mode:0 and 1 plan as software GL does
+// (PlanConfig::cpu_mask: glyphs composed on the CPU into coverage strips, gl_plan.cpp), runs
+// composed apart (0) or merged (1); mode:2 as hardware GL does, a kGlyph quad per glyph: the
+// CPU half of the atlas frame on a GPU, where the shading itself takes microseconds.
 void BM_Text20k_Plan(benchmark::State& state) {
     Frame& f = frame();
     if (!f.font) {
@@ -350,8 +355,8 @@ void BM_Text20k_Plan(benchmark::State& state) {
     const vellum::RenderOptions o = frame_options(vellum::TextMode::kAtlas);
     vellum::gl::Plan plan;
     vellum::gl::PlanConfig config;
-    config.cpu_mask = true;
-    config.merge_text_runs = state.range(0) != 0;
+    config.cpu_mask = state.range(0) < 2;
+    config.merge_text_runs = state.range(0) == 1;
     // With a sink, as the renderer plans: chunks handed on as they fill.
     std::size_t quads = 0;
     double shaded_px = 0.0;  // the pixels the covers shade (each quad is 6 vertices)
@@ -377,7 +382,7 @@ void BM_Text20k_Plan(benchmark::State& state) {
     state.counters["quads"] = static_cast<double>(quads);
     state.counters["shaded_px"] = shaded_px;
 }
-BENCHMARK(BM_Text20k_Plan)->Arg(0)->Arg(1)->ArgName("merge")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Text20k_Plan)->DenseRange(0, 2)->ArgName("mode")->Unit(benchmark::kMillisecond);
 
 // Both renderers each iteration (time_in_blocks): `ratio` is Cairo's show_glyphs frame time
 // over the GL atlas frame time. With budget_off:1 both frames skip the work budget's estimate
@@ -386,7 +391,7 @@ BENCHMARK(BM_Text20k_Plan)->Arg(0)->Arg(1)->ArgName("merge")->Unit(benchmark::kM
 void BM_Text20k_Ratio(benchmark::State& state) {
     Frame& f = frame();
     if (!f.font || f.gl == nullptr) {
-        state.SkipWithError("needs DejaVu Sans and an OSMesa context");
+        state.SkipWithError("needs DejaVu Sans and a GL context");
         return;
     }
     vellum::CairoRenderer cairo;
@@ -424,7 +429,7 @@ class GlFloor final : public vellum::Renderer {
     // `reference`: Cairo's frame of the scene (ink wherever it is not white).
     static vellum::Result<std::unique_ptr<GlFloor>> create(const vellum::Pixmap& reference,
                                                            Fragment fragment) {
-        auto context = vellum::gl::create_context(vellum::GlContextKind::kOsMesa);
+        auto context = vellum::gl::create_context(vellum::bench::context_kind());
         if (!context) return context.error();
         std::unique_ptr<GlFloor> f(new GlFloor);
         f->context_ = std::move(context.value());
@@ -639,7 +644,7 @@ BENCHMARK(BM_Text20k_Floor)
 void BM_Text20k_MergeRuns(benchmark::State& state) {
     Frame& f = frame();
     if (!f.font || f.gl == nullptr || f.gl_unmerged == nullptr) {
-        state.SkipWithError("needs DejaVu Sans and an OSMesa context");
+        state.SkipWithError("needs DejaVu Sans and a GL context");
         return;
     }
     vellum::RenderOptions o = frame_options(vellum::TextMode::kAtlas);
