@@ -359,10 +359,20 @@ int run_render(const std::vector<std::string>& argv) {
     options.halftone = args.halftone;
     options.max_work = args.max_work;
     // The work budget once here, before a GL context is made, so a hostile document fails in
-    // milliseconds; the renderers then skip it.
-    if (const Status st = check_work_budget(scene, options); !st) {
-        return input_error(svg_options.filename + ": " + st.error().message +
-                           " (raise the limit with --max-work N; 0 = no limit)");
+    // milliseconds; the renderers then skip it. From the report rather than through
+    // check_work_budget, to name the first item past the limit as FILE:LINE:COL; no walk at
+    // all with --max-work 0.
+    if (options.max_work > 0.0) {
+        const WorkReport report = estimate_work(scene, options, options.max_work);
+        if (const Status st = check_work_report(report, options.max_work); !st) {
+            const SourcePos& at = report.first_over_source;
+            const std::string where = at.line > 0
+                                          ? svg_options.filename + ":" + std::to_string(at.line) +
+                                                ":" + std::to_string(at.column)
+                                          : svg_options.filename;
+            return input_error(where + ": " + st.error().message +
+                               " (raise the limit with --max-work N; 0 = no limit)");
+        }
     }
     options.max_work = 0.0;
 

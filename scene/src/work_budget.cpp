@@ -117,7 +117,7 @@ class Walker {
 
   private:
     // Adds `delta` to `out`; on the root estimate, records the first item past the limit
-    // (described by `describe`) and stops the walk far past it.
+    // (described by `describe`, placed at where_) and stops the walk far past it.
     void commit(WorkEstimate& out, const WorkEstimate& delta,
                 const std::function<std::string()>& describe) {
         out.add(delta);
@@ -126,6 +126,7 @@ class Walker {
         if (report_.first_over.empty() && total > limit_) {
             report_.first_over = describe();
             report_.first_over_kind = delta.dominant();
+            report_.first_over_source = where_;
         }
         if (total > kStopFactor * limit_) stopped_ = true;
     }
@@ -150,6 +151,10 @@ class Walker {
         }
         for (const Node& node : group.children) {
             if (stopped_) return;
+            // A node without a position (API-built, or a group the reader made) keeps its
+            // ancestor's; clip and mask contents, walked below, keep this group's.
+            const SourcePos outer = where_;
+            if (node.source.line > 0) where_ = node.source;
             if (const auto* shape = std::get_if<Shape>(&node.item)) {
                 walk_shape(*shape, xf, target, out, pattern_depth, nullptr);
             } else if (const auto* child = std::get_if<Group>(&node.item)) {
@@ -157,6 +162,7 @@ class Walker {
             } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
                 walk_text(*run, xf, target, out, pattern_depth);
             }
+            where_ = outer;
         }
         for (const Mask* mask : {group.clip.get(), group.mask.get()}) {
             if (mask != nullptr && mask->content != nullptr) {
@@ -465,6 +471,8 @@ class Walker {
     WorkReport report_;
     WorkEstimate* root_ = nullptr;
     bool stopped_ = false;
+    // The source of the innermost node being walked that has one (unknown outside them).
+    SourcePos where_;
     // Walked pattern tiles: a map, so many distinct tiles cost log n each to look up.
     std::map<TileKey, WorkEstimate> tiles_;
 };
@@ -503,10 +511,8 @@ WorkReport estimate_work(const Scene& scene, const RenderOptions& options, doubl
     return Walker(options, limit).run(scene);
 }
 
-Status check_work_budget(const Scene& scene, const RenderOptions& options) {
-    const double limit = options.max_work;
+Status check_work_report(const WorkReport& report, double limit) {
     if (!(limit > 0.0)) return Ok{};
-    const WorkReport report = estimate_work(scene, options, limit);
     const double total = report.estimate.total();
     if (total <= limit) return Ok{};
     const WorkKind kind = report.estimate.dominant();
@@ -517,6 +523,18 @@ Status check_work_budget(const Scene& scene, const RenderOptions& options) {
                           format_count(limit);
     if (!report.first_over.empty()) message += "; first past it: " + report.first_over;
     return make_error(ErrorCode::kLimit, std::move(message));
+}
+
+Status check_work_budget(const Scene& scene, const RenderOptions& options) {
+    const double limit = options.max_work;
+    if (!(limit > 0.0)) return Ok{};  // no walk at all without a limit
+    const WorkReport report = estimate_work(scene, options, limit);
+    Status status = check_work_report(report, limit);
+    const SourcePos& at = report.first_over_source;
+    if (status || !(at.line > 0)) return status;
+    return make_error(ErrorCode::kLimit, status.error().message + ", at line " +
+                                             std::to_string(at.line) + ", column " +
+                                             std::to_string(at.column));
 }
 
 }  // namespace vellum

@@ -57,6 +57,7 @@ struct HatchPathSpec {
     double x = 0.0;
     double width = 1.0;
     Color color;
+    SourcePos source;  // the hatchpath element's, for the pattern tile's nodes
 };
 
 // True when `p` is one subpath of line segments at one abscissa (returned in `x`).
@@ -189,6 +190,7 @@ class HatchBuilder {
 
     std::optional<HatchPathSpec> hatch_path(const xmlNode* n) {
         HatchPathSpec spec;
+        spec.source = host_.source_of(n);
         // Stroke: none by default, as for any element; a paint server reference is not
         // supported inside a hatch.
         const std::optional<std::string> stroke = inherited(n, "stroke");
@@ -300,8 +302,8 @@ class HatchBuilder {
                     s.stroke = std::move(stroke);
                     Group copy;
                     copy.transform = Transform::translate(p.offset + i * pitch_c, j * period_c);
-                    copy.children.push_back(Node{std::move(s)});
-                    content->children.push_back(Node{std::move(copy)});
+                    copy.children.push_back(Node{std::move(s), p.source});
+                    content->children.push_back(Node{std::move(copy), p.source});
                 }
             }
         }

@@ -404,9 +404,9 @@ std::optional<Node> place_image(const ImageContent& content, const ImagePlacemen
         Shape shape;
         shape.path = std::make_shared<const Path>(std::move(*path));
         shape.fill = FillStyle{Paint{std::move(paint)}, FillRule::kNonZero, 1.0f};
-        g.children.push_back(Node{std::move(shape)});
+        g.children.push_back(Node{std::move(shape), placement.source});
     } else if (content.svg) {
-        g.children.push_back(Node{content.svg->root});
+        g.children.push_back(Node{content.svg->root, placement.source});
         // The document's own viewport clips it, as a nested svg's would.
         slice = true;
     } else {
@@ -418,7 +418,7 @@ std::optional<Node> place_image(const ImageContent& content, const ImagePlacemen
             g.clip = Masking::rect_clip(viewport, *back);
         }
     }
-    return Node{std::move(g)};
+    return Node{std::move(g), placement.source};
 }
 
 }  // namespace vellum::detail

@@ -73,6 +73,9 @@ struct ImagePlacement {
     std::string preserve_aspect_ratio = "xMidYMid meet";
     /// From image-rendering. Default: kBilinear.
     ImageFilter filter = ImageFilter::kBilinear;
+    /// The Node::source of the nodes place_image makes (the image element's). Default:
+    /// unknown.
+    SourcePos source;
 };
 
 /// The scene node for `content` placed by `placement`: a group mapping the image's

@@ -223,7 +223,7 @@ Masking::Outcome Masking::clip_mask(const xmlNode* clip, const Target& target,
     if (nested != nullptr) {
         auto outer = std::make_shared<Group>();
         outer->clip = std::move(nested);
-        outer->children.push_back(Node{std::move(*inner)});
+        outer->children.push_back(Node{std::move(*inner), host_.source_of(clip)});
         mask->content = std::move(outer);
     } else {
         mask->content = std::move(inner);
@@ -290,7 +290,7 @@ Masking::Outcome Masking::mask_mask(const xmlNode* mask_element, const Target& t
     auto content = std::make_shared<Group>();
     content->clip = rect_clip(region, target.to_parent);
     content->mask = std::move(nested);
-    content->children.push_back(Node{std::move(inner)});
+    content->children.push_back(Node{std::move(inner), host_.source_of(mask_element)});
     auto mask = std::make_shared<Mask>();
     // mask-type (CSS Masking 1 §7.3): alpha or luminance, luminance for anything else.
     const std::optional<std::string> type = host_.property(mask_element, "mask-type");
@@ -340,7 +340,7 @@ void Masking::apply(const xmlNode* n, const std::string& clip_id, const std::str
     g.mask = std::move(mask);
     for (std::size_t i = first; i < nodes.size(); ++i) g.children.push_back(std::move(nodes[i]));
     hide();
-    nodes.push_back(Node{std::move(g)});
+    nodes.push_back(Node{std::move(g), host_.source_of(n)});
 }
 
 }  // namespace vellum::detail

@@ -56,6 +56,9 @@ class MaskingHost {
     /// The value of a non-inherited property of `n` (presentation attribute, style sheet and
     /// `style`, as the cascade gives it), nullopt when not set. For mask-type.
     virtual std::optional<std::string> property(const xmlNode* n, std::string_view name) = 0;
+    /// The Node::source of a node made from `n` (its start tag; unknown in an SVG image's
+    /// own document).
+    virtual SourcePos source_of(const xmlNode* n) = 0;
     /// Adds a diagnostic at `n` (attribute `attr`, or the element when empty).
     virtual void warn(const xmlNode* n, std::string_view attr, std::string message) = 0;
 };
@@ -77,11 +80,11 @@ class Masking {
 
     /// Applies element `n`'s clip-path and mask references (ids as parse_func_iri gives them,
     /// "" for none) to the nodes it rendered, nodes[first..]: they move into one group with
-    /// the clip and the mask, or are removed when the element is not rendered (a reference to
-    /// a clipPath with no content, an objectBoundingBox resource on an empty box, a recursive
-    /// reference). `to_parent` maps the element's user space (after its transform) to the
-    /// space the nodes live in. A reference to a missing element, or to one of the wrong kind,
-    /// is ignored with a diagnostic, as resvg and browsers do.
+    /// the clip and the mask (its source `n`'s), or are removed when the element is not
+    /// rendered (a reference to a clipPath with no content, an objectBoundingBox resource on an
+    /// empty box, a recursive reference). `to_parent` maps the element's user space (after its
+    /// transform) to the space the nodes live in. A reference to a missing element, or to one of
+    /// the wrong kind, is ignored with a diagnostic, as resvg and browsers do.
     void apply(const xmlNode* n, const std::string& clip_id, const std::string& mask_id,
                const Transform& to_parent, std::vector<Node>& nodes, std::size_t first);
 

@@ -56,6 +56,9 @@ class PaintServerHost {
     /// Renders the children of `pattern` into `out` as the document would, styled from the
     /// pattern's own ancestors (not from the painted element).
     virtual void build_pattern_children(const xmlNode* pattern, std::vector<Node>& out) = 0;
+    /// The Node::source of a node made from `n` (its start tag; unknown in an SVG image's
+    /// own document).
+    virtual SourcePos source_of(const xmlNode* n) = 0;
     /// Adds a diagnostic at `n` (attribute `attr`, or the element when empty).
     virtual void warn(const xmlNode* n, std::string_view attr, std::string message) = 0;
 };

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -427,14 +428,39 @@ class Builder {
     SourcePos element_pos(const xmlNode* n) const {
         const int line = static_cast<int>(xmlGetLineNo(n));
         if (line <= 0) return {};
+        // Every scene node asks (node_of), and the search below reads whole lines: the answer
+        // depends on the line and the name alone, so it is kept per pair, and a minified
+        // document (one long line) is searched once per element name, not once per element.
+        const std::string_view name = element_name(n);
+        const std::pair<int, std::string_view> key{line, name};
+        if (const auto it = element_pos_cache_.find(key); it != element_pos_cache_.end()) {
+            return it->second;
+        }
         // libxml2 records the line where the start tag was parsed; find "<name" near it.
-        const std::string needle = "<" + std::string(element_name(n));
+        const std::string needle = "<" + std::string(name);
+        SourcePos pos{line, 1};
         for (int l = line; l >= 1 && l > line - 64; --l) {
             const std::string_view s = line_text(l);
             const std::size_t at = s.find(needle);
-            if (at != std::string_view::npos) return {l, static_cast<int>(at) + 1};
+            if (at != std::string_view::npos) {
+                pos = {l, static_cast<int>(at) + 1};
+                break;
+            }
         }
-        return {line, 1};
+        element_pos_cache_.emplace(key, pos);
+        return pos;
+    }
+
+    // Node::source for a node made from element `n`: its start tag, or unknown in an SVG
+    // image's own document, whose lines are not the referencing file's (scene.h).
+    SourcePos source_of(const xmlNode* n) const {
+        return in_image_document_ ? SourcePos{} : element_pos(n);
+    }
+
+    // A scene node holding `item`, made from element `n`.
+    template <typename Item>
+    Node node_of(const xmlNode* n, Item item) const {
+        return Node{std::move(item), source_of(n)};
     }
 
     // The position of attribute `name` of `n`: libxml2 gives only the node's line, so search
@@ -1126,7 +1152,7 @@ class Builder {
             } else {
                 build_children(n, style, g.children);
             }
-            out.push_back(Node{std::move(g)});
+            out.push_back(node_of(n, std::move(g)));
             return;
         }
         if (name == "svg") {
@@ -1200,7 +1226,7 @@ class Builder {
         std::optional<Shape> shape = make_shape(std::move(*path), style, fill_allowed);
         if (!shape) return;
         if (transform.is_identity() && style.opacity >= 1.0f) {
-            out.push_back(Node{std::move(*shape)});
+            out.push_back(node_of(n, std::move(*shape)));
             return;
         }
         // Shapes carry no transform or opacity: a group holds them (opacity on a shape
@@ -1208,8 +1234,8 @@ class Builder {
         Group g;
         g.transform = transform;
         g.opacity = style.opacity;
-        g.children.push_back(Node{std::move(*shape)});
-        out.push_back(Node{std::move(g)});
+        g.children.push_back(node_of(n, std::move(*shape)));
+        out.push_back(node_of(n, std::move(g)));
     }
 
     // <text> (issue #5): text.cpp lays it out; each run becomes a Shape styled like any
@@ -1223,7 +1249,10 @@ class Builder {
         struct Host final : detail::TextHost {
             Builder& b;
             std::vector<ComputedStyle> styles;
-            Host(Builder& builder, const ComputedStyle& root) : b(builder), styles{root} {}
+            // The element each style is of (the text, then its tspans), for the runs' source.
+            std::vector<const xmlNode*> elements;
+            Host(Builder& builder, const xmlNode* text, const ComputedStyle& root)
+                : b(builder), styles{root}, elements{text} {}
             std::optional<std::size_t> child_style(const xmlNode* c, std::size_t parent) override {
                 if (!conditions_pass(c)) return std::nullopt;
                 ComputedStyle s;
@@ -1231,6 +1260,7 @@ class Builder {
                 b.compute_style(c, parent_style, s);
                 if (s.display_none) return std::nullopt;
                 styles.push_back(std::move(s));
+                elements.push_back(c);
                 return styles.size() - 1;
             }
             detail::ResolvedTextStyle resolved(std::size_t i) override {
@@ -1247,7 +1277,7 @@ class Builder {
             void warn(const xmlNode* e, std::string_view attr, std::string message) override {
                 b.warn(e, attr, std::move(message));
             }
-        } host(*this, style);
+        } host(*this, n, style);
         std::vector<detail::LaidOutText> runs =
             detail::layout_text_element(n, 0, host, *options_.fonts);
         Group g;
@@ -1271,11 +1301,11 @@ class Builder {
             laid.run.outline = shape->path;
             laid.run.fill = std::move(shape->fill);
             laid.run.stroke = std::move(shape->stroke);
-            g.children.push_back(Node{std::move(laid.run)});
+            g.children.push_back(node_of(host.elements[laid.style], std::move(laid.run)));
         }
         context_.font_size = saved_font_size;
         paint_box_ = saved_box;
-        if (!g.children.empty()) out.push_back(Node{std::move(g)});
+        if (!g.children.empty()) out.push_back(node_of(n, std::move(g)));
     }
 
     // <image> (image.cpp): the data or file placed in a group with the element's transform
@@ -1304,6 +1334,7 @@ class Builder {
             place.preserve_aspect_ratio = *par;
         }
         place.filter = style.image_filter;
+        place.source = source_of(n);
         std::optional<Node> node = detail::place_image(
             *content, place, [&](std::string message) { warn(n, "preserveAspectRatio", message); });
         if (!node) return;
@@ -1311,7 +1342,7 @@ class Builder {
         g.transform = transform;
         g.opacity = style.opacity;
         g.children.push_back(std::move(*node));
-        out.push_back(Node{std::move(g)});
+        out.push_back(node_of(n, std::move(g)));
     }
 
     // A viewport (nested svg, or a symbol or svg instanced by use): `content` holds the
@@ -1341,7 +1372,7 @@ class Builder {
         context_.viewport_height = vb ? vb->height : h;
         build_children(content, style, g.children);
         context_ = saved;
-        out.push_back(Node{std::move(g)});
+        out.push_back(node_of(content, std::move(g)));
     }
 
     // `use` (SVG 2 §5.6): a group translated by x/y holding an instance of the target, which
@@ -1404,14 +1435,14 @@ class Builder {
             g.transform = t;
             g.opacity = style.opacity;
             build_viewport(n, target, target_style, Transform(), 0.0, 0.0, w, h, g.children);
-            out.push_back(Node{std::move(g)});
+            out.push_back(node_of(n, std::move(g)));
             return;
         }
         Group g;
         g.transform = transform * Transform::translate(x, y);
         g.opacity = style.opacity;
         build_element(target, style, g.children);
-        out.push_back(Node{std::move(g)});
+        out.push_back(node_of(n, std::move(g)));
     }
 
     std::optional<Path> rect_path(const xmlNode* n) {
@@ -1571,6 +1602,11 @@ class Builder {
     const SvgOptions& options_;
     xmlDoc* doc_;
     std::vector<std::size_t> line_starts_;
+    // element_pos's answers by line and element name (the name points into doc_).
+    mutable std::map<std::pair<int, std::string_view>, SourcePos> element_pos_cache_;
+    // Set while building an SVG image's document (image.h's image_base_depth): its nodes get
+    // no source (source_of).
+    bool in_image_document_ = detail::image_base_depth() != 0;
     std::unordered_map<std::string, const xmlNode*> ids_;
     std::vector<Diagnostic> diagnostics_;
     LengthContext context_;
@@ -1669,6 +1705,7 @@ class Builder {
         std::optional<std::string> property(const xmlNode* n, std::string_view name) override {
             return b.declared(n, name);
         }
+        SourcePos source_of(const xmlNode* n) override { return b.source_of(n); }
         void warn(const xmlNode* n, std::string_view attr, std::string message) override {
             b.warn(n, attr, std::move(message));
         }
@@ -1746,6 +1783,7 @@ class Builder {
             b.clip_mode_ = saved_clip;
             b.paint_box_ = saved_box;
         }
+        SourcePos source_of(const xmlNode* n) override { return b.source_of(n); }
         void warn(const xmlNode* n, std::string_view attr, std::string message) override {
             b.warn(n, attr, std::move(message));
         }

@@ -164,6 +164,35 @@ TEST_F(Cli, MalformedInputExitsOneWithPositionAndNoOutput) {
     EXPECT_FALSE(fs::exists(png));
 }
 
+TEST_F(Cli, WorkBudgetErrorNamesThePosition) {
+    const fs::path png = dir_ / "out.png";
+    // The third copy of the dashed circle takes the total past the default limit: the
+    // <circle> start tag on line 6, column 5 of the fixture (inside <defs>, instanced by use).
+    const std::string input =
+        std::string(VELLUM_FIXTURES_DIR) + "/fuzz/work-dashed-circles-use.svg";
+    const RunResult r =
+        run("render " + quote(input) + " -o " + quote(png.string()) + " --backend cairo");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind("vellum: error: " + input + ":6:5: the scene needs about ", 0), 0u)
+        << r.err;
+    const std::string tail = "(raise the limit with --max-work N; 0 = no limit)\n";
+    ASSERT_GE(r.err.size(), tail.size()) << r.err;
+    EXPECT_EQ(r.err.substr(r.err.size() - tail.size()), tail) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+
+    // The root's opacity layer comes first past a limit of 100 (100 × 100 px at 1/32 a pixel):
+    // the root is no element node, so the message names the file alone.
+    const fs::path faded = dir_ / "faded.svg";
+    std::ofstream(faded) << "<svg xmlns='http://www.w3.org/2000/svg' width='100' height='100' "
+                            "opacity='0.5'>\n  <rect width='10' height='10'/>\n</svg>\n";
+    const RunResult u = run("render " + quote(faded.string()) + " -o " + quote(png.string()) +
+                            " --backend cairo --max-work 100");
+    EXPECT_EQ(u.exit_code, 1);
+    EXPECT_EQ(u.err.rfind("vellum: error: " + faded.string() + ": the scene needs ", 0), 0u)
+        << u.err;
+    EXPECT_FALSE(fs::exists(png));
+}
+
 TEST_F(Cli, MissingInputExitsOne) {
     const fs::path png = dir_ / "out.png";
     const RunResult r = run("render " + quote((dir_ / "absent.svg").string()) + " -o " +

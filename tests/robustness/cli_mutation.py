@@ -6,6 +6,7 @@ as the in-process test); every fifth one renders with the GL backend, the rest w
 
 import argparse
 import os
+import re
 import resource
 import subprocess
 import sys
@@ -83,8 +84,9 @@ def main():
                                   timeout=TIME_LIMIT_S)
             elapsed = time.monotonic() - start
             text = proc.stderr.decode("utf-8", "replace")
-            expected = f"vellum: error: {path}: the scene needs"
-            if proc.returncode != 1 or expected not in text:
+            # FILE:LINE:COL: every work-* fixture's first item past the limit is an element's.
+            expected = rf"vellum: error: {re.escape(path)}:\d+:\d+: the scene needs"
+            if proc.returncode != 1 or not re.search(expected, text):
                 failures.append(f"{path}: {backend}: not refused by the work budget "
                                 f"(exit {proc.returncode}): {text[-500:]!r}")
             elif elapsed > WORK_REFUSAL_LIMIT_S:

@@ -235,6 +235,91 @@ TEST(WorkBudget, CheckNamesTheKindAndTheLimit) {
     EXPECT_TRUE(check_work_budget(scene_of(shape, Transform::translate(50, 50)), options_100()));
 }
 
+// Two filled circles of the same device size, each costing `one` alone: past a limit of 1.5 ×
+// `one` the second is the first item over, and the walk names the innermost positioned node on
+// its path (the circle, else its group), never the first circle's.
+TEST(WorkBudget, FirstOverSourceIsTheInnermostPositionedNode) {
+    const Shape shape = filled(circle(40.0f));
+    const Transform centre = Transform::translate(50, 50);
+    const double one = work(scene_of(shape, centre));
+    const double limit = 1.5 * one;
+    // The first circle at 2:3, then a group at `group` holding the second at `second`.
+    const auto scene_with = [&](SourcePos group, SourcePos second) {
+        Scene scene;
+        scene.width = 100.0f;
+        scene.height = 100.0f;
+        Group g;
+        g.transform = centre;
+        g.children.push_back(Node{shape, SourcePos{2, 3}});
+        Group inner;
+        inner.children.push_back(Node{shape, second});
+        g.children.push_back(Node{std::move(inner), group});
+        scene.root.children.push_back(Node{std::move(g)});
+        return scene;
+    };
+    const auto first_over = [&](const Scene& scene) {
+        return estimate_work(scene, options_100(), limit).first_over_source;
+    };
+    SourcePos at = first_over(scene_with({5, 3}, {6, 5}));
+    EXPECT_EQ(at.line, 6);
+    EXPECT_EQ(at.column, 5);
+    at = first_over(scene_with({5, 3}, {}));
+    EXPECT_EQ(at.line, 5);
+    EXPECT_EQ(at.column, 3);
+    at = first_over(scene_with({}, {}));
+    EXPECT_EQ(at.line, 0);
+    EXPECT_EQ(at.column, 0);
+
+    // A positioned sibling walked before does not leak into an unpositioned node after it.
+    Scene siblings;
+    siblings.width = 100.0f;
+    siblings.height = 100.0f;
+    Group placed;
+    placed.transform = centre;
+    placed.children.push_back(Node{shape});
+    siblings.root.children.push_back(Node{std::move(placed), SourcePos{4, 1}});
+    Group bare;
+    bare.transform = centre;
+    bare.children.push_back(Node{shape});
+    siblings.root.children.push_back(Node{std::move(bare)});
+    at = first_over(siblings);
+    EXPECT_EQ(at.line, 0);
+    EXPECT_EQ(at.column, 0);
+
+    // Within the limit nothing is named.
+    const WorkReport within = estimate_work(scene_with({5, 3}, {6, 5}), options_100(), 3.0 * one);
+    EXPECT_TRUE(within.first_over.empty());
+    EXPECT_EQ(within.first_over_source.line, 0);
+}
+
+TEST(WorkBudget, CheckNamesThePositionWhenKnown) {
+    const Shape shape = filled(circle(40.0f));
+    const Transform centre = Transform::translate(50, 50);
+    RenderOptions options = options_100();
+    options.max_work = 1.5 * work(scene_of(shape, centre));
+    Scene scene = scene_of(shape, centre, 2);
+    Group& g = std::get<Group>(scene.root.children[0].item);
+    g.children[1].source = SourcePos{7, 9};
+    const Status placed = check_work_budget(scene, options);
+    ASSERT_FALSE(placed);
+    const std::string& m = placed.error().message;
+    const std::string tail = ", at line 7, column 9";
+    ASSERT_GE(m.size(), tail.size()) << m;
+    EXPECT_EQ(m.substr(m.size() - tail.size()), tail) << m;
+    // check_work_report says the same without the position, for callers that place it.
+    const Status bare =
+        check_work_report(estimate_work(scene, options, options.max_work), options.max_work);
+    ASSERT_FALSE(bare);
+    EXPECT_EQ(bare.error().code, ErrorCode::kLimit);
+    EXPECT_EQ(bare.error().message + tail, m);
+    // Unknown: no position in the message.
+    g.children[1].source = SourcePos{};
+    const Status unplaced = check_work_budget(scene, options);
+    ASSERT_FALSE(unplaced);
+    EXPECT_EQ(unplaced.error().message.find(", at line"), std::string::npos);
+    EXPECT_TRUE(check_work_report(estimate_work(scene, options), 0.0));
+}
+
 // --- documents ---------------------------------------------------------------------------
 
 std::string read_file(const fs::path& path) {
@@ -286,6 +371,26 @@ constexpr double kLegitMargin = 20.0;
 // At 8192 px (the default --max-pixels square, where the output itself costs seconds) a
 // smaller margin is enough.
 constexpr double kLegitMarginLarge = 10.0;
+
+// An SVG-built scene: the second circle (line 4, column 5; the same device size as the first)
+// is the first item past 1.5 × the first's cost, and its start tag is named, not its group's.
+TEST(WorkBudget, FirstOverSourceNamesTheSvgElement) {
+    const std::string head =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='100' height='100'>\n"
+        "  <circle cx='50' cy='50' r='40'/>\n";
+    const std::string second =
+        "  <g transform='translate(50 50)'>\n"
+        "    <circle r='20' transform='scale(2)'/>\n"
+        "  </g>\n";
+    auto one = parse_svg(head + "</svg>\n");
+    auto both = parse_svg(head + second + "</svg>\n");
+    ASSERT_TRUE(one && both);
+    const double limit = 1.5 * estimate_work(one->scene, options_100()).estimate.total();
+    const WorkReport r = estimate_work(both->scene, options_100(), limit);
+    ASSERT_FALSE(r.first_over.empty());
+    EXPECT_EQ(r.first_over_source.line, 4);
+    EXPECT_EQ(r.first_over_source.column, 5);
+}
 
 TEST(WorkBudget, DefaultPassesTheFixturesWithAMargin) {
     text::FontDatabase fonts = make_fonts();

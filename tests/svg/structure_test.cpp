@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "css.h"
@@ -352,6 +354,86 @@ TEST(SvgUnits, EmExAndPercentFontSizes) {
     EXPECT_NEAR(doc_bounds(s[2]).right, 40.0f, kEps);   // 2em of the parent's 20, then 1em.
     EXPECT_NEAR(doc_bounds(s[3]).right, 20.0f, kEps);   // 10% of the 200 wide viewport.
     EXPECT_NEAR(doc_bounds(s[3]).bottom, 10.0f, kEps);  // 10% of the 100 high viewport.
+}
+
+// ------------------------------------------------------------------------- source positions
+
+// Node::source is the start tag of the element each node was made from (line and column read
+// off the text below, 1-based).
+TEST(SvgSource, NodesCarryTheirElementsPositions) {
+    const SvgDocument d = parse_ok(
+        "<svg xmlns='http://www.w3.org/2000/svg' xmlns:xlink='http://www.w3.org/1999/xlink' "
+        "width='200' height='100'>\n"
+        "  <rect id='r' width='10' height='10'/>\n"
+        "  <g opacity='0.5'>\n"
+        "    <circle cx='5' cy='5' r='4' transform='translate(1 1)'/>\n"
+        "  </g>\n"
+        "  <use xlink:href='#r' x='20'/>\n"
+        "  <rect width='5' height='5' clip-path='url(#c)'/>\n"
+        "  <clipPath id='c'>\n"
+        "    <circle r='3'/>\n"
+        "  </clipPath>\n"
+        "  <image width='4' height='4' href=\"data:image/svg+xml,%3Csvg "
+        "xmlns='http://www.w3.org/2000/svg' width='4' height='4'%3E%3Crect width='4' "
+        "height='4'/%3E%3C/svg%3E\"/>\n"
+        "</svg>\n");
+    const auto at = [](const Node& n) { return std::make_pair(n.source.line, n.source.column); };
+    using P = std::pair<int, int>;
+    const std::vector<Node>& top = d.scene.root.children;
+    ASSERT_EQ(top.size(), 5u);
+    // A shape.
+    ASSERT_TRUE(std::holds_alternative<Shape>(top[0].item));
+    EXPECT_EQ(at(top[0]), P(2, 3));
+    // A group, and a shape's transform group with the shape in it.
+    const auto* g = std::get_if<Group>(&top[1].item);
+    ASSERT_TRUE(g != nullptr);
+    EXPECT_EQ(at(top[1]), P(3, 3));
+    ASSERT_EQ(g->children.size(), 1u);
+    EXPECT_EQ(at(g->children[0]), P(4, 5));
+    const auto* moved = std::get_if<Group>(&g->children[0].item);
+    ASSERT_TRUE(moved != nullptr && moved->children.size() == 1u);
+    EXPECT_EQ(at(moved->children[0]), P(4, 5));
+    // A use: its group at the use, the instance at the element it copies.
+    const auto* use = std::get_if<Group>(&top[2].item);
+    ASSERT_TRUE(use != nullptr && use->children.size() == 1u);
+    EXPECT_EQ(at(top[2]), P(6, 3));
+    EXPECT_EQ(at(use->children[0]), P(2, 3));
+    // A clipped shape: the clip's group at the element, the clip content at its own element.
+    const auto* clipped = std::get_if<Group>(&top[3].item);
+    ASSERT_TRUE(clipped != nullptr && clipped->clip != nullptr);
+    EXPECT_EQ(at(top[3]), P(7, 3));
+    ASSERT_EQ(clipped->children.size(), 1u);
+    EXPECT_EQ(at(clipped->children[0]), P(7, 3));
+    const Group& clip_content = *clipped->clip->content;
+    ASSERT_EQ(clip_content.children.size(), 1u);
+    EXPECT_EQ(at(clip_content.children[0]), P(9, 5));
+    // An image: its groups at the element; the nodes of the image's own document unknown
+    // (their lines are not this file's).
+    const auto* image = std::get_if<Group>(&top[4].item);
+    ASSERT_TRUE(image != nullptr && image->children.size() == 1u);
+    EXPECT_EQ(at(top[4]), P(11, 3));
+    EXPECT_EQ(at(image->children[0]), P(11, 3));
+    const auto* placed = std::get_if<Group>(&image->children[0].item);
+    ASSERT_TRUE(placed != nullptr && !placed->children.empty());
+    const auto* nested = std::get_if<Group>(&placed->children[0].item);
+    ASSERT_TRUE(nested != nullptr && !nested->children.empty());
+    EXPECT_EQ(at(nested->children[0]), P(0, 0));
+}
+
+TEST(SvgSource, ColumnsOnOneLine) {
+    // A minified document: different elements on one line keep their own columns.
+    const SvgDocument d = parse_ok(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='20' height='20'><rect width='1' "
+        "height='1'/><g><circle r='1'/></g></svg>");
+    const std::vector<Node>& top = d.scene.root.children;
+    ASSERT_EQ(top.size(), 2u);
+    EXPECT_EQ(top[0].source.line, 1);
+    EXPECT_EQ(top[0].source.column, 64);
+    EXPECT_EQ(top[1].source.column, 92);
+    const Group& g = std::get<Group>(top[1].item);
+    ASSERT_EQ(g.children.size(), 1u);
+    EXPECT_EQ(g.children[0].source.line, 1);
+    EXPECT_EQ(g.children[0].source.column, 95);
 }
 
 // ------------------------------------------------------------------------- hostile input

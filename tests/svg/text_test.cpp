@@ -259,5 +259,31 @@ TEST(SvgText, FontSizeKeywordsFollowResvg) {
     EXPECT_NEAR(size_of("font-size='2em'"), 24.0f, 1e-4f);
 }
 
+TEST(SvgText, RunsCarryTheirElementsPositions) {
+    REQUIRE_DEJAVU();
+    text::FontDatabase db = dejavu_database();
+    SvgOptions options;
+    options.fonts = &db;
+    // The text on line 2 at column 3, its tspan at column 25.
+    Result<SvgDocument> d = parse_svg(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='100'>\n"
+        "  <text x='0' y='50'>Hi <tspan fill='red'>there</tspan></text>\n"
+        "</svg>\n",
+        options);
+    ASSERT_TRUE(d.ok());
+    const std::vector<Node>& top = d->scene.root.children;
+    ASSERT_EQ(top.size(), 1u);
+    EXPECT_EQ(top[0].source.line, 2);
+    EXPECT_EQ(top[0].source.column, 3);
+    const Group& g = std::get<Group>(top[0].item);
+    std::vector<int> columns;
+    for (const Node& n : g.children) {
+        ASSERT_TRUE(std::holds_alternative<TextRun>(n.item));
+        EXPECT_EQ(n.source.line, 2);
+        columns.push_back(n.source.column);
+    }
+    EXPECT_EQ(columns, (std::vector<int>{3, 25}));
+}
+
 }  // namespace
 }  // namespace vellum

@@ -81,9 +81,23 @@ struct Group {
     bool needs_layer() const { return opacity < 1.0f || clip != nullptr || mask != nullptr; }
 };
 
+/// A position in a document, 1-based. 0 means unknown.
+struct SourcePos {
+    int line = 0;
+    int column = 0;
+};
+
 /// One element of the scene tree.
 struct Node {
     std::variant<Shape, Group, TextRun> item;
+    /// Where in its document the node came from: the SVG reader sets it to the start tag of
+    /// the element the node was made from (a group made for a transform, an opacity or a clip
+    /// names the element too; the nodes of an SVG image's own document stay unknown, their
+    /// lines being another file's). Nodes built through the API leave it unknown, and the
+    /// renderers ignore it; the work budget names it (WorkReport::first_over_source).
+    /// Default: unknown (0:0). The braces keep `Node{item}` free of missing-initializer
+    /// warnings.
+    SourcePos source{};
 };
 
 /// `paint` with PaintUnits::kObjectBoundingBox geometry mapped into user space through

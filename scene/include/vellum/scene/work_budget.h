@@ -68,6 +68,12 @@ struct WorkReport {
     std::string first_over;
     /// The kind that item added most of. Meaningful only when first_over is not empty.
     WorkKind first_over_kind = WorkKind::kSegments;
+    /// Where that item came from: the Node::source of the innermost node on the walk's path
+    /// to it that has one (the shape, text run or group itself, else its nearest positioned
+    /// ancestor; for content instanced by SVG `use`, the element inside the used content, not
+    /// the `use`). Unknown when first_over is empty or no node on the path has a position
+    /// (scenes built through the API). Default: unknown.
+    SourcePos first_over_source;
 };
 
 /// Estimates what rendering `scene` with `options` costs, in device space: the transforms
@@ -81,10 +87,17 @@ struct WorkReport {
 /// (the answer is then "far over", and a hostile scene costs no more to reject). 0: no limit.
 WorkReport estimate_work(const Scene& scene, const RenderOptions& options, double limit = 0.0);
 
+/// The verdict on `report`, estimate_work's for `limit`: Ok when `limit` is 0, negative or
+/// NaN, or the estimate is within it; else check_work_budget's error without the position
+/// (for callers that name WorkReport::first_over_source their own way, as the CLI's
+/// "FILE:LINE:COL: ..." does).
+Status check_work_report(const WorkReport& report, double limit);
+
 /// Ok when options.max_work is 0, negative or NaN, or the scene's estimate is within it; else
 /// an ErrorCode::kLimit error: "the scene needs about 4.4e+08 units of work (mostly 4.3e+08
 /// stroke outline segments), over the work limit of 2e+07; first past it: a stroked path
-/// (dashed: ...) ...". The renderers call it at the top of render (and render_to_png).
+/// (dashed: ...) ..., at line 6, column 5", the position being WorkReport::first_over_source's
+/// (left out when unknown). The renderers call it at the top of render (and render_to_png).
 Status check_work_budget(const Scene& scene, const RenderOptions& options);
 
 }  // namespace vellum

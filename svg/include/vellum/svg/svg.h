@@ -14,14 +14,9 @@ namespace text {
 class FontDatabase;
 }
 
-/// A position in a document, 1-based. 0 means unknown.
-struct SourcePos {
-    int line = 0;
-    int column = 0;
-};
-
 /// A note about a valid document feature that was not rendered (or rendered partly).
 struct Diagnostic {
+    /// The element or attribute the note is about (SourcePos is scene.h's).
     SourcePos pos;
     std::string message;
 };
