@@ -1,5 +1,6 @@
 # The OpenGL stencil-then-cover backend (issue #3): OSMesa by default, EGL on GPUs. GL entry
-# points are loaded at run time (src/gl_api.cpp), so nothing links libGL.
+# points are loaded at run time (src/gl_api.cpp), so nothing links libGL, and libOSMesa is
+# opened at run time too (src/gl_context.cpp).
 # Threads: render_to_png encodes one band on a worker thread while the next renders.
 find_package(Threads REQUIRED)
 vellum_module(gl_backend
@@ -13,7 +14,9 @@ vellum_module(gl_backend
         src/gl_renderer.cpp
         src/gl_text.cpp
     PUBLIC_DEPS vellum::scene
-    PRIVATE_DEPS vellum::vector PkgConfig::OSMESA PkgConfig::EGL Threads::Threads)
+    PRIVATE_DEPS vellum::vector PkgConfig::EGL Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa's header only: libOSMesa is opened at run time (gl_context.cpp), so nothing links it.
+target_include_directories(vellum_gl_backend PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # The private headers, for tests that reach the planner (STYLE.md: internals through an
 # internal interface target, not by making them public).

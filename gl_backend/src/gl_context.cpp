@@ -3,8 +3,10 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstring>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,8 +15,52 @@
 namespace vellum::gl {
 namespace {
 
+// libOSMesa, opened on first use rather than linked: it pulls in libLLVM (~120 MB), which a
+// process drawing through EGL alone never needs, so such a process starts (and its binaries
+// travel) without Mesa's software stack. Its four entry points come from dlsym, the rest of
+// GL through OSMesaGetProcAddress as before. Never closed: contexts may live until exit.
+struct OsMesaLibrary {
+    decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+    decltype(&OSMesaMakeCurrent) make_current = nullptr;
+    decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+    decltype(&OSMesaGetProcAddress) get_proc_address = nullptr;
+    std::string error;  // why it could not be opened; empty when it was
+};
+
+template <typename Fn>
+bool load_symbol(void* handle, const char* name, Fn& out) {
+    out = reinterpret_cast<Fn>(dlsym(handle, name));
+    return out != nullptr;
+}
+
+const OsMesaLibrary& osmesa() {
+    static const OsMesaLibrary library = [] {
+        OsMesaLibrary lib;
+        void* handle = nullptr;
+        // The runtime's soname first (Debian's libosmesa6), then the unversioned -dev name.
+        for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+            handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+            if (handle != nullptr) break;
+        }
+        if (handle == nullptr) {
+            const char* why = dlerror();
+            lib.error = std::string("cannot open libOSMesa: ") + (why != nullptr ? why : "?");
+            return lib;
+        }
+        if (!load_symbol(handle, "OSMesaCreateContextAttribs", lib.create_context_attribs) ||
+            !load_symbol(handle, "OSMesaMakeCurrent", lib.make_current) ||
+            !load_symbol(handle, "OSMesaDestroyContext", lib.destroy_context) ||
+            !load_symbol(handle, "OSMesaGetProcAddress", lib.get_proc_address)) {
+            lib = OsMesaLibrary{};
+            lib.error = "libOSMesa lacks OSMesaCreateContextAttribs (Mesa 11.2 or later needed)";
+        }
+        return lib;
+    }();
+    return library;
+}
+
 ProcAddress osmesa_proc(const char* name) {
-    return reinterpret_cast<ProcAddress>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<ProcAddress>(osmesa().get_proc_address(name));
 }
 
 ProcAddress egl_proc(const char* name) {
@@ -24,10 +70,11 @@ ProcAddress egl_proc(const char* name) {
 class OsMesaContext final : public Context {
   public:
     ~OsMesaContext() override {
-        if (context_ != nullptr) OSMesaDestroyContext(context_);
+        if (context_ != nullptr) osmesa().destroy_context(context_);
     }
 
     Status init() {
+        if (!osmesa().error.empty()) return make_error(ErrorCode::kGl, osmesa().error);
         // Core profile 3.3 or later; Mesa returns the highest version it has (4.5 on
         // llvmpipe). No depth or stencil here: they live in the renderer's FBOs.
         const int attribs[] = {OSMESA_FORMAT,
@@ -45,7 +92,7 @@ class OsMesaContext final : public Context {
                                OSMESA_CONTEXT_MINOR_VERSION,
                                3,
                                0};
-        context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        context_ = osmesa().create_context_attribs(attribs, nullptr);
         if (context_ == nullptr) {
             return make_error(ErrorCode::kGl,
                               "OSMesaCreateContextAttribs failed (no GL 3.3 core profile)");
@@ -56,7 +103,7 @@ class OsMesaContext final : public Context {
     Status make_current() override {
         // OSMesa needs a colour buffer to make a context current; a 1×1 one suffices since
         // every draw goes into an FBO.
-        if (!OSMesaMakeCurrent(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
+        if (!osmesa().make_current(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
             return make_error(ErrorCode::kGl, "OSMesaMakeCurrent failed");
         }
         return Ok{};
