@@ -386,6 +386,8 @@ int run_render(const std::vector<std::string>& argv) {
     }
     Result<std::unique_ptr<GlRenderer>> gl = GlRenderer::create(args.gl_context);
     if (!gl) return input_error("GL backend: " + gl.error().message);
+    // Which GL drew it (a GPU, or llvmpipe when EGL fell back to Mesa's software device).
+    if (args.verbose) std::fprintf(stderr, "vellum: GL: %s\n", gl.value()->description().c_str());
     // Tiled and streamed: outputs past the largest framebuffer render band by band.
     if (const Status st = gl.value()->render_to_png(scene, options, args.output); !st) {
         return input_error(st.error().message);

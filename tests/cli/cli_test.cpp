@@ -242,6 +242,21 @@ TEST_F(Cli, VerboseWarnsWithPositions) {
     EXPECT_TRUE(fs::exists(png));
 }
 
+TEST_F(Cli, VerboseNamesTheGlRenderer) {
+    // So a log shows whether EGL reached a GPU or fell back to llvmpipe.
+    const fs::path png = dir_ / "out.png";
+    const std::string input = quote(fixture("solid-rect.svg"));
+    const RunResult quiet = run("render " + input + " -o " + quote(png.string()) + " --backend gl");
+    EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+    EXPECT_EQ(quiet.err.find("GL:"), std::string::npos) << quiet.err;
+    const RunResult r =
+        run("render " + input + " -o " + quote(png.string()) + " --backend gl --verbose");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::size_t at = r.err.find("vellum: GL: ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_GT(r.err.find('\n', at), at + std::string_view("vellum: GL: ").size()) << r.err;
+}
+
 TEST_F(Cli, FontFlagsAreAccepted) {
     const fs::path png = dir_ / "out.png";
     const RunResult r =
