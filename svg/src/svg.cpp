@@ -1210,13 +1210,20 @@ class Builder {
                      "path data longer than " + std::to_string(kMaxPathDataBytes) +
                          " bytes (limit); path skipped");
             } else if (d) {
-                PathDataResult r = parse_path_data(*d);
-                if (r.error_offset) {
-                    warn(n, "d",
-                         "path data error at offset " + std::to_string(*r.error_offset) + ": " +
-                             r.error + " (rendering up to it)");
+                // Path data means the same wherever the element is used (no lengths, no
+                // context): parsed once per element, however many `use`s instance it, and
+                // its error reported once.
+                auto [it, fresh] = parsed_paths_.try_emplace(n);
+                if (fresh) {
+                    PathDataResult r = parse_path_data(*d);
+                    if (r.error_offset) {
+                        warn(n, "d",
+                             "path data error at offset " + std::to_string(*r.error_offset) + ": " +
+                                 r.error + " (rendering up to it)");
+                    }
+                    it->second = std::move(r.path);
                 }
-                path = std::move(r.path);
+                path = it->second;
             }
         } else {
             warn(n, "", "<" + std::string(name) + "> is not supported; skipped");
@@ -1541,8 +1548,11 @@ class Builder {
 
     std::optional<Shape> make_shape(Path path, const ComputedStyle& style, bool fill_allowed) {
         Shape shape;
-        // SVG's bounding box: the fill geometry; a text element's whole box (paint_box_).
-        const Rect bbox = paint_box_ ? *paint_box_ : path.tight_bounds();
+        // SVG's bounding box: the fill geometry; a text element's whole box (paint_box_). Only
+        // paint servers read it, and a tight bound walks every curve of every instance.
+        const bool servers = style.fill.kind == PaintValue::Kind::kServer ||
+                             style.stroke.kind == PaintValue::Kind::kServer;
+        const Rect bbox = paint_box_ ? *paint_box_ : (servers ? path.tight_bounds() : Rect{});
         if (fill_allowed) {
             if (std::optional<Paint> p = resolve_paint(style.fill, style, bbox)) {
                 shape.fill = FillStyle{std::move(*p), style.fill_rule, style.fill_opacity};
@@ -1608,6 +1618,8 @@ class Builder {
     // no source (source_of).
     bool in_image_document_ = detail::image_base_depth() != 0;
     std::unordered_map<std::string, const xmlNode*> ids_;
+    // Each <path> element's parsed data (nullopt: nothing drew), by element (build_shape).
+    std::unordered_map<const xmlNode*, std::optional<Path>> parsed_paths_;
     std::vector<Diagnostic> diagnostics_;
     LengthContext context_;
     std::vector<detail::CssRule> css_rules_;

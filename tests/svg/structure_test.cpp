@@ -94,6 +94,27 @@ TEST(SvgUse, TransformAppliesBeforeTheXYTranslation) {
     EXPECT_NEAR(doc_bounds(s[1]).right, 40.0f, kEps);
 }
 
+TEST(SvgUse, PathDataIsReadOncePerElementWhateverTheInstances) {
+    // Three uses of a path whose data breaks off: every instance draws what parsed (the
+    // triangle), each at its own place, and the error is one diagnostic, not one per instance.
+    SvgDocument d =
+        parse_ok(doc("<defs><path id='p' d='M0 0 L10 0 L10 10 Z L 5'/></defs>"
+                     "<use href='#p'/><use href='#p' x='20'/><use href='#p' x='40'/>"));
+    const std::vector<PlacedShape> s = shapes(d);
+    ASSERT_EQ(s.size(), 3u);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const Rect r = doc_bounds(s[i]);
+        EXPECT_NEAR(r.left, 20.0f * static_cast<float>(i), kEps);
+        EXPECT_NEAR(r.right, 20.0f * static_cast<float>(i) + 10.0f, kEps);
+        EXPECT_NEAR(r.bottom, 10.0f, kEps);
+    }
+    int errors = 0;
+    for (const Diagnostic& diag : d.diagnostics) {
+        if (diag.message.find("path data error") != std::string::npos) ++errors;
+    }
+    EXPECT_EQ(errors, 1);
+}
+
 TEST(SvgUse, InheritsFromTheUseElementNotTheOriginalParent) {
     SvgDocument d =
         parse_ok(doc("<g fill='red'><rect id='a' width='10' height='10'/></g>"
