@@ -41,6 +41,7 @@
 #include "gl_plan.h"  // the planner alone (BM_Text20k_Plan)
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/gl_backend/gl_renderer.h"
+#include "vellum/image/diff.h"
 #include "vellum/scene/scene.h"
 #include "vellum/scene/work_budget.h"
 
@@ -609,13 +610,7 @@ void BM_Text20k_Floor(benchmark::State& state) {
             state.SkipWithError(drawn.error().message.c_str());
             return;
         }
-        int worst = 0;
-        const auto a = drawn->pixels();
-        const auto b = reference->pixels();
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            worst = std::max({worst, std::abs(a[i].r - b[i].r), std::abs(a[i].g - b[i].g),
-                              std::abs(a[i].b - b[i].b), std::abs(a[i].a - b[i].a)});
-        }
+        const int worst = vellum::compare_images(*reference, *drawn).max_channel_diff;
         if (worst > 2) {
             state.SkipWithError(
                 ("the floor frame is not Cairo's: off by " + std::to_string(worst)).c_str());

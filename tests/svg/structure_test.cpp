@@ -58,11 +58,17 @@ Color fill_of(const PlacedShape& s) {
 // The shape's bounds in document coordinates.
 Rect doc_bounds(const PlacedShape& s) { return s.to_doc.map_rect(s.shape->path->tight_bounds()); }
 
-bool has_diagnostic(const SvgDocument& d, const std::string& part) {
+// Diagnostics whose message contains `part`.
+int count_diagnostics(const SvgDocument& d, const std::string& part) {
+    int n = 0;
     for (const Diagnostic& diag : d.diagnostics) {
-        if (diag.message.find(part) != std::string::npos) return true;
+        if (diag.message.find(part) != std::string::npos) ++n;
     }
-    return false;
+    return n;
+}
+
+bool has_diagnostic(const SvgDocument& d, const std::string& part) {
+    return count_diagnostics(d, part) > 0;
 }
 
 constexpr float kEps = 1e-4f;  // Float coordinates of small integers are exact; margin only.
@@ -108,11 +114,7 @@ TEST(SvgUse, PathDataIsReadOncePerElementWhateverTheInstances) {
         EXPECT_NEAR(r.right, 20.0f * static_cast<float>(i) + 10.0f, kEps);
         EXPECT_NEAR(r.bottom, 10.0f, kEps);
     }
-    int errors = 0;
-    for (const Diagnostic& diag : d.diagnostics) {
-        if (diag.message.find("path data error") != std::string::npos) ++errors;
-    }
-    EXPECT_EQ(errors, 1);
+    EXPECT_EQ(count_diagnostics(d, "path data error"), 1);
 }
 
 TEST(SvgUse, InheritsFromTheUseElementNotTheOriginalParent) {
