@@ -23,3 +23,13 @@ if(Python3_Interpreter_FOUND)
             --count 200)
     set_tests_properties(cli_mutation PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
+
+# The hostile suite (issue #12, hostile/run_hostile.py): hand-made attacks under a time limit
+# and a memory cap, each a clean error or a render.
+if(Python3_Interpreter_FOUND)
+    add_test(NAME hostile
+        COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
+            --vellum $<TARGET_FILE:vellum>
+            --workdir ${CMAKE_BINARY_DIR}/test-out/hostile)
+    set_tests_properties(hostile PROPERTIES LABELS robustness TIMEOUT 900)
+endif()
