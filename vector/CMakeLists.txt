@@ -8,4 +8,6 @@ vellum_module(vector
         src/winding.cpp
         src/stroke.cpp
         src/dash.cpp
-    PUBLIC_DEPS glm::glm vellum::base)
+    PUBLIC_DEPS vellum::base
+    # GLM stays private: no public header includes it.
+    PRIVATE_DEPS glm::glm)

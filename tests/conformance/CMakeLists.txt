@@ -23,7 +23,7 @@ function(vellum_conformance_test name)
             --set ${ARG_SET}
             --min-matches ${ARG_MIN_MATCHES}
             ${minimums}
-            --workdir ${CMAKE_BINARY_DIR}/test-out/${name}
+            --workdir ${PROJECT_BINARY_DIR}/test-out/${name}
             --jobs 2)
     set_tests_properties(${name} PROPERTIES
         LABELS conformance

@@ -9,8 +9,8 @@ vellum_test(robustness_tests
 # The mutation engine as a program, so the CLI test mutates exactly as the in-process one.
 add_executable(mutate_docs mutate_docs.cpp)
 target_compile_definitions(mutate_docs PRIVATE
-    VELLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    VELLUM_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures")
+    VELLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VELLUM_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 vellum_target_defaults(mutate_docs)
 
 find_package(Python3 COMPONENTS Interpreter)
@@ -19,7 +19,7 @@ if(Python3_Interpreter_FOUND)
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_mutation.py
             --vellum $<TARGET_FILE:vellum>
             --mutate-docs $<TARGET_FILE:mutate_docs>
-            --workdir ${CMAKE_BINARY_DIR}/test-out/cli_mutation
+            --workdir ${PROJECT_BINARY_DIR}/test-out/cli_mutation
             --count 200)
     set_tests_properties(cli_mutation PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
@@ -30,6 +30,6 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME hostile
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
             --vellum $<TARGET_FILE:vellum>
-            --workdir ${CMAKE_BINARY_DIR}/test-out/hostile)
+            --workdir ${PROJECT_BINARY_DIR}/test-out/hostile)
     set_tests_properties(hostile PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
