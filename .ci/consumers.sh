@@ -48,6 +48,14 @@ cmake --build "$tmp/fetch" -j"$jobs" --target vellum_consumer > /dev/null
 "$tmp/fetch/vellum_consumer" "$tmp"
 readelf -d "$tmp/fetch/_deps/vellum-build/scene/libvellum_scene.so" | grep -q 'SONAME.*libvellum_scene.so.0.2'
 
+echo "-- optional parts: a Cairo-only configuration needs neither OSMesa, EGL nor libxml2"
+cmake -S . -B "$tmp/cairo-only" -DVELLUM_WITH_GL=OFF -DVELLUM_WITH_SVG=OFF \
+    -DVELLUM_BUILD_BENCH=OFF > "$tmp/cairo-only.log"
+if grep -qE '^(pkgcfg_lib_)?(OSMESA|EGL|LIBXML2)' "$tmp/cairo-only/CMakeCache.txt"; then
+    echo "a Cairo-only configuration looked for OSMesa, EGL or libxml2" >&2
+    exit 1
+fi
+
 echo "-- Debian package"
 (cd "$build" && cpack -G DEB > "$tmp/cpack.log")
 deb=$(ls "$build"/vellum_*.deb)

@@ -1,6 +1,6 @@
-// Geometry benchmarks (DESIGN.md §2): segments per curve of our flattening against Wang's
-// uniform bound and the greedy minimum, flattening throughput and stroking throughput, on the
-// same seeded random cubics every run.
+// Geometry benchmarks (docs/architecture.md §2): segments per curve of our flattening against
+// Wang's uniform bound and the greedy minimum, flattening throughput and stroking throughput, on
+// the same seeded random cubics every run.
 
 #include <benchmark/benchmark.h>
 

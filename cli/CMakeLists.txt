@@ -1,4 +1,4 @@
-# The vellum executable (DESIGN.md §6).
+# The vellum executable (docs/architecture.md §6).
 add_executable(vellum
     main.cpp)
 target_link_libraries(vellum PRIVATE vellum::svg vellum::cairo_ref vellum::gl_backend vellum::image)

@@ -1,4 +1,4 @@
-// The vellum executable: `render` and `compare`, exactly the contract of DESIGN.md §6.
+// The vellum executable: `render` and `compare`, exactly the contract of docs/architecture.md §6.
 // Exit codes: 0 success, 1 bad input (nothing written), 2 bad usage.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-# Fonts, shaping, outlines, glyph atlas and simple layout (DESIGN.md §1). FreeType, HarfBuzz and
+# Fonts, shaping, outlines, glyph atlas and simple layout (docs/architecture.md §1). FreeType, HarfBuzz and
 # fontconfig stay private: public headers use opaque handles.
 vellum_module(text
     SOURCES

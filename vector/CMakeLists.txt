@@ -1,4 +1,4 @@
-# Geometry: no dependency on pixels, GL, Cairo, fonts or XML (DESIGN.md §1).
+# Geometry: no dependency on pixels, GL, Cairo, fonts or XML (docs/architecture.md §1).
 vellum_module(vector
     SOURCES
         src/transform.cpp

@@ -75,7 +75,7 @@ std::optional<Raster> begin_raster(cairo_t* cr, const Transform& paint_to_user, 
     if (cairo_surface_status(r.surface.get()) != CAIRO_STATUS_SUCCESS) return std::nullopt;
     r.cr.reset(cairo_create(r.surface.get()));
     if (cairo_status(r.cr.get()) != CAIRO_STATUS_SUCCESS) return std::nullopt;
-    // Every state the drawing depends on, set explicitly (DESIGN.md §4): the shape's
+    // Every state the drawing depends on, set explicitly (docs/architecture.md §4): the shape's
     // antialiasing (so --aa none draws aliased lines too), nonzero fill, source over.
     cairo_set_antialias(r.cr.get(), cairo_get_antialias(cr));
     cairo_set_fill_rule(r.cr.get(), CAIRO_FILL_RULE_WINDING);

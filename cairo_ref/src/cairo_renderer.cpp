@@ -1,5 +1,5 @@
-// The Cairo reference renderer (DESIGN.md §4): a Scene walked into Cairo calls, with every
-// graphics-state parameter set before each fill and stroke so no Cairo default leaks in.
+// The Cairo reference renderer (docs/architecture.md §4): a Scene walked into Cairo calls, with
+// every graphics-state parameter set before each fill and stroke so no Cairo default leaks in.
 
 #include "vellum/cairo_ref/cairo_renderer.h"
 

@@ -83,7 +83,8 @@ CairoFace face_for(const text::FontPtr& font) {
     return it->second;
 }
 
-// Sets the face, size and font options explicitly (DESIGN.md §4: no Cairo default relied on).
+// Sets the face, size and font options explicitly (docs/architecture.md §4: no Cairo default relied
+// on).
 void set_font(cairo_t* cr, cairo_font_face_t* face, double size_px, cairo_antialias_t aa) {
     cairo_set_font_face(cr, face);
     cairo_set_font_size(cr, size_px);

@@ -1,7 +1,7 @@
 #pragma once
 
-// TextRun through Cairo (issue #5, DESIGN.md §4): the same FreeType face as Vellum's own text
-// code (the Font's file and face index, opened by cairo_text.cpp for Cairo alone; why there)
+// TextRun through Cairo (issue #5, docs/architecture.md §4): the same FreeType face as Vellum's own
+// text code (the Font's file and face index, opened by cairo_text.cpp for Cairo alone; why there)
 // and the same HarfBuzz positions (the run's glyphs), drawn with
 // cairo_glyph_path (outline comparison) or cairo_show_glyphs (atlas comparison), with the
 // font options set explicitly: no hinting, hint metrics off, grey antialiasing.

@@ -1,8 +1,8 @@
 #pragma once
 
-// Paints in the GL backend (issue #4, DESIGN.md §3): the CPU half writes one record per painted
-// path into a frame-wide paint table (an RGBA32F texture, gl_paint_shader.h reads it), and the
-// GL half uploads the table and the images of each chunk. Solid paint never comes here: it
+// Paints in the GL backend (issue #4, docs/architecture.md §3): the CPU half writes one record per
+// painted path into a frame-wide paint table (an RGBA32F texture, gl_paint_shader.h reads it), and
+// the GL half uploads the table and the images of each chunk. Solid paint never comes here: it
 // stays a flat vertex colour, so solid scenes run exactly as before.
 //
 // Record layout, in texels from its address h (what the vertex colour's r carries):

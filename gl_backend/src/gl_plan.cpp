@@ -1,4 +1,4 @@
-// The planner (DESIGN.md §3, with the changes the measurements asked for):
+// The planner (docs/architecture.md §3, with the changes the measurements asked for):
 // - Every fill and stroke is flattened to device space (strokes via stroke_to_path, filled
 //   nonzero so translucent strokes blend once).
 // - Stencil modes (msaa, none): one triangle fan per contour into the stencil, then the

@@ -1,4 +1,4 @@
-// The GL half of the stencil-then-cover renderer (DESIGN.md §3): GL objects, state, the
+// The GL half of the stencil-then-cover renderer (docs/architecture.md §3): GL objects, state, the
 // execution of a Plan (gl_plan.h) and readback. The approach follows NV_path_rendering and
 // NanoVG's stencil-then-cover (ideas only); the analytic mask is described in gl_plan.cpp and
 // gl_shaders.h.

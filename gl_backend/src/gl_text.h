@@ -1,7 +1,7 @@
 #pragma once
 
-// Atlas text for the GL backend (issue #5, DESIGN.md §3 "Text"): glyphs rasterised once into
-// an A8 text::GlyphAtlas page (unhinted, 4 subpixel x bins, keyed by face, glyph and device
+// Atlas text for the GL backend (issue #5, docs/architecture.md §3 "Text"): glyphs rasterised once
+// into an A8 text::GlyphAtlas page (unhinted, 4 subpixel x bins, keyed by face, glyph and device
 // size), the page's dirty rectangle uploaded into one R8 texture before the batch that first
 // reads it, and one pixel-aligned quad per glyph (Mode::kGlyph) sampling it × the fill colour.
 // What the atlas cannot draw — rotated glyphs, skewed or non-uniform transforms, gradient

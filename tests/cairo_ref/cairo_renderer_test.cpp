@@ -1,6 +1,6 @@
 // Pixel probes on the Cairo reference: semantics that hold under any antialiasing (this pixel
 // is exactly the fill colour, that one exactly the background). Failures print the Cairo
-// version (DESIGN.md §4).
+// version (docs/architecture.md §4).
 
 #include <cmath>
 #include <memory>

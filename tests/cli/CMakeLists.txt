@@ -1,4 +1,4 @@
-# Runs the built vellum executable (DESIGN.md §6 contract).
+# Runs the built vellum executable (docs/architecture.md §6 contract).
 vellum_test(cli_tests
     SOURCES
         cli_test.cpp

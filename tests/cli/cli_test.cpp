@@ -1,4 +1,4 @@
-// The vellum executable against the DESIGN.md §6 contract: exit codes 0/1/2, the error
+// The vellum executable against the docs/architecture.md §6 contract: exit codes 0/1/2, the error
 // message format, no output on error, stdin/stdout, --width scaling, compare.
 
 #include <gtest/gtest.h>

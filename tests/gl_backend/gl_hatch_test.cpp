@@ -422,7 +422,8 @@ TEST(GlHatchPlan, KindBitsSpecialiseTheShader) {
 
 // GL against Cairo's independent rendering (cairo_hatch.cpp: line rectangles and cell squares
 // through Cairo's rasterizer, the shape as a mask) on white, for shapes with curved edges.
-// The hatch and stipple entries of the tolerance table (DESIGN.md §5), each with its reason.
+// The hatch and stipple entries of the tolerance table (docs/architecture.md §5), each with its
+// reason.
 struct CairoTolerance {
     int threshold;        // channel difference that counts a pixel as "over"
     double max_over_pct;  // pixels over it, % of all

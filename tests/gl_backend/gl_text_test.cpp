@@ -36,8 +36,8 @@ const std::filesystem::path kDejaVuSans = "/usr/share/fonts/truetype/dejavu/Deja
         if (!std::filesystem::exists(kDejaVuSans)) GTEST_SKIP() << "install fonts-dejavu-core"; \
     } while (0)
 
-// The text tolerance class (DESIGN.md §5): a pixel is "over" past `threshold`; the mean and
-// the share of over pixels are bounded. Each use states why its numbers hold.
+// The text tolerance class (docs/architecture.md §5): a pixel is "over" past `threshold`; the mean
+// and the share of over pixels are bounded. Each use states why its numbers hold.
 struct TextTolerance {
     int threshold;
     double max_mean;

@@ -1,7 +1,7 @@
 #pragma once
 
-// The GL-vs-Cairo tolerance table per AA class (DESIGN.md §5), shared by the GL comparison
-// tests. Interior pixels (away from the reference's edges) must always match within the
+// The GL-vs-Cairo tolerance table per AA class (docs/architecture.md §5), shared by the GL
+// comparison tests. Interior pixels (away from the reference's edges) must always match within the
 // threshold; edges get the budget.
 
 #include "vellum/scene/renderer.h"

@@ -228,7 +228,7 @@ TEST(FlattenCubic, SegmentCountNearGreedyMinimum) {
         EXPECT_LE(ours, static_cast<int>(std::floor(1.1 * greedy)) + 1)
             << "case " << i << " greedy " << greedy;
     }
-    // Wang's uniform bound is about twice the minimum (DESIGN.md §2); ours must beat it.
+    // Wang's uniform bound is about twice the minimum (docs/architecture.md §2); ours must beat it.
     EXPECT_LT(ours_total, wang_total);
     RecordProperty("ours", std::to_string(ours_total));
     RecordProperty("greedy", std::to_string(greedy_total));

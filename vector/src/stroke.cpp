@@ -268,8 +268,8 @@ class Stroker {
     // two chords' offset lines, at a cap the chord's offset line meeting the cap face; on the
     // outer side a miter tip or the join's points — or, where a merged point does not fit
     // (its chord pieces would fold: a curve tighter than h, a cusp, a sharp inner corner on a
-    // short chord), the route through the pivot (DESIGN.md §2), which is the old union of
-    // pieces and stays exact under nonzero however the path folds. Each merged inner point
+    // short chord), the route through the pivot (docs/architecture.md §2), which is the old union
+    // of pieces and stays exact under nonzero however the path folds. Each merged inner point
     // leaves its pieces' union what the pivot route's rectangles covered, within the curve
     // tolerance, so coverage never loses a point within h of the path.
 

@@ -68,7 +68,8 @@ struct Bezier {
     }
 
     /// The direction leaving p[0]: towards the first control point that differs from p[0]
-    /// (DESIGN.md §2: skip control points on the end point). Zero vector when degenerate.
+    /// (docs/architecture.md §2: skip control points on the end point). Zero vector when
+    /// degenerate.
     Point start_tangent() const {
         for (int i = 1; i <= degree; ++i) {
             const Point d = p[static_cast<std::size_t>(i)] - p[0];

@@ -6,8 +6,8 @@ namespace vellum {
 
 /// The reference renderer: draws a Scene through Cairo's image backend, setting every
 /// parameter explicitly each time (line width, miter limit, caps, joins, dash, fill rule,
-/// tolerance, antialias) and never relying on Cairo's defaults (DESIGN.md §4). Strokes use
-/// Cairo's own stroker, so comparisons against the GL backend also check Vellum's stroker.
+/// tolerance, antialias) and never relying on Cairo's defaults (docs/architecture.md §4). Strokes
+/// use Cairo's own stroker, so comparisons against the GL backend also check Vellum's stroker.
 class CairoRenderer final : public Renderer {
   public:
     Result<Pixmap> render(const Scene& scene, const RenderOptions& options) override;

@@ -14,7 +14,7 @@ enum class GlContextKind : std::uint8_t {
     kEgl,     ///< EGL on a GPU (device platform) or Mesa's surfaceless platform.
 };
 
-/// The OpenGL stencil-then-cover renderer (DESIGN.md §3).
+/// The OpenGL stencil-then-cover renderer (docs/architecture.md §3).
 class GlRenderer final : public Renderer {
   public:
     /// Creates a context of `kind` and compiles the shaders. Errors: kGl with what failed.
