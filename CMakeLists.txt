@@ -21,6 +21,7 @@ endif()
 
 option(VELLUM_WERROR "Treat warnings as errors (CI)" OFF)
 option(VELLUM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(VELLUM_SANITIZE_THREADS "Build with ThreadSanitizer (the threaded tests in .ci/run)" OFF)
 option(VELLUM_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(VELLUM_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(VELLUM_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
@@ -51,6 +52,10 @@ if(VELLUM_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(VELLUM_SANITIZE_THREADS)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 if(VELLUM_BUILD_FUZZERS)
     # Coverage instrumentation for everything, so libFuzzer sees edges inside the library.

@@ -44,3 +44,11 @@ vellum_test(gl_halftone_tests
         gl_halftone_test.cpp
     DEPS vellum::gl_backend vellum::cairo_ref vellum::image vellum::vector
     LABEL gl_backend)
+
+# Threads (issue #14 item 5): several threads, each with its own GL and Cairo renderer, give
+# the bytes of one thread; .ci/run builds and runs it under ThreadSanitizer too.
+vellum_test(thread_tests
+    SOURCES
+        threads_test.cpp
+    DEPS vellum::gl_backend vellum::cairo_ref vellum::svg vellum::text vellum::image
+    LABEL threads)
