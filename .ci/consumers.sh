@@ -2,7 +2,7 @@
 # Vellum as a library (issue #14), proved from outside the tree: install the build given as $1
 # into a temporary prefix, then build and run three consumers there — CMake's find_package,
 # a one-file program through pkg-config, and a FetchContent subproject built as shared
-# libraries — and the Debian package: cpack -G DEB, installed with dpkg (CI's fresh machine)
+# libraries without the SVG reader — and the Debian package: cpack -G DEB, installed with dpkg (CI's fresh machine)
 # or unpacked into a fresh folder (elsewhere), then the pkg-config consumer against it. Each
 # consumer renders with Cairo and GL and fails when the two disagree.
 set -euo pipefail
@@ -32,9 +32,9 @@ g++ -o "$tmp/pc" examples/consumer/consumer.cpp -DVELLUM_CONSUMER_WITH_GL \
     $(pc "$tmp/prefix/lib/pkgconfig" --static --cflags --libs)
 "$tmp/pc" "$tmp"
 
-echo "-- FetchContent consumer (Vellum as a subproject, shared libraries)"
+echo "-- FetchContent consumer (Vellum as a subproject: shared libraries, no SVG reader)"
 cmake -S examples/consumer_fetchcontent -B "$tmp/fetch" -DVELLUM_SOURCE_DIR="$PWD" \
-    -DBUILD_SHARED_LIBS=ON -DCMAKE_BUILD_TYPE=Release > /dev/null
+    -DBUILD_SHARED_LIBS=ON -DVELLUM_WITH_SVG=OFF -DCMAKE_BUILD_TYPE=Release > /dev/null
 # Nothing of Vellum's own leaks into the parent's cache but its options.
 if grep -q '^CMAKE_BUILD_TYPE:STRING=RelWithDebInfo' "$tmp/fetch/CMakeCache.txt"; then
     echo "Vellum forced CMAKE_BUILD_TYPE into the parent's cache" >&2
