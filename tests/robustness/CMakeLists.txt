@@ -27,9 +27,14 @@ endif()
 # The hostile suite (issue #12, hostile/run_hostile.py): hand-made attacks under a time limit
 # and a memory cap, each a clean error or a render.
 if(Python3_Interpreter_FOUND)
+    set(hostile_flags)
+    if(VELLUM_SANITIZE)
+        set(hostile_flags --sanitized)
+    endif()
     add_test(NAME hostile
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
             --vellum $<TARGET_FILE:vellum>
-            --workdir ${PROJECT_BINARY_DIR}/test-out/hostile)
+            --workdir ${PROJECT_BINARY_DIR}/test-out/hostile
+            ${hostile_flags})
     set_tests_properties(hostile PROPERTIES LABELS robustness TIMEOUT 900)
 endif()

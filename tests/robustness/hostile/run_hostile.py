@@ -37,6 +37,9 @@ MEMORY_LIMIT_MIB = 1024
 # process (bad_alloc, caught or not) instead of paging the machine to death. llvmpipe's JIT
 # and threads reserve ~1 GiB of virtual memory on their own, hence the headroom.
 ADDRESS_SPACE_LIMIT_BYTES = 4 << 30
+# Under AddressSanitizer (--sanitized): ASan maps terabytes of shadow, so no address-space cap;
+# its shadow, quarantine and redzones and its slower code get this much more time and memory.
+SANITIZED_FACTOR = 4
 SENTINEL = b"sentinel: vellum must not touch this file when it fails\n"
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -106,13 +109,15 @@ def load_cases(workdir: str, vellum: str, only: Optional[str]) -> List[Case]:
     return cases
 
 
-def limit_child():
-    resource.setrlimit(resource.RLIMIT_AS, (ADDRESS_SPACE_LIMIT_BYTES, ADDRESS_SPACE_LIMIT_BYTES))
+def limit_child(sanitized: bool):
+    if not sanitized:
+        resource.setrlimit(resource.RLIMIT_AS,
+                           (ADDRESS_SPACE_LIMIT_BYTES, ADDRESS_SPACE_LIMIT_BYTES))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     os.setsid()
 
 
-def run_case(case: Case, backend: str, vellum: str, workdir: str, env) -> Result:
+def run_case(case: Case, backend: str, vellum: str, workdir: str, env, sanitized: bool) -> Result:
     out = os.path.join(workdir, "out", case.name.replace("/", "_") + f".{backend}.png")
     args = [a.replace("{backend}", backend) for a in case.args]
     if case.output_is_file:
@@ -132,7 +137,8 @@ def run_case(case: Case, backend: str, vellum: str, workdir: str, env) -> Result
         stdin = subprocess.PIPE
     start = time.monotonic()
     proc = subprocess.Popen([vellum] + args, stdin=stdin, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, env=env, preexec_fn=limit_child)
+                            stderr=subprocess.PIPE, env=env,
+                            preexec_fn=lambda: limit_child(sanitized))
     if producer is not None:
         producer.stdout.close()  # vellum holds the read end; the producer gets SIGPIPE at exit
     stderr = b""
@@ -157,7 +163,7 @@ def run_case(case: Case, backend: str, vellum: str, workdir: str, env) -> Result
                   out)
 
 
-def judge(r: Result) -> Optional[str]:
+def judge(r: Result, memory_limit_mib: float) -> Optional[str]:
     c = r.case
     tail = r.stderr[-1500:]
     if r.rc == -9999:
@@ -166,8 +172,8 @@ def judge(r: Result) -> Optional[str]:
         return f"killed by signal {-r.rc}\n{tail}"
     if r.rc not in (0, 1):
         return f"exit code {r.rc}\n{tail}"
-    if r.peak_mib > MEMORY_LIMIT_MIB:
-        return f"peak RSS {r.peak_mib:.0f} MiB (limit {MEMORY_LIMIT_MIB})"
+    if r.peak_mib > memory_limit_mib:
+        return f"peak RSS {r.peak_mib:.0f} MiB (limit {memory_limit_mib:.0f})"
     if r.elapsed_s > c.time_limit_s:
         return f"took {r.elapsed_s:.1f} s"
     if c.expect == "error" and r.rc != 1:
@@ -200,6 +206,9 @@ def main():
     ap.add_argument("--only", help="run the cases whose name matches this regex")
     ap.add_argument("--one", nargs=2, metavar=("CASE", "BACKEND"), help=argparse.SUPPRESS)
     ap.add_argument("--verbose", action="store_true", help="print every case's figures")
+    ap.add_argument("--sanitized", action="store_true",
+                    help=f"vellum is an ASan build: no address-space cap, {SANITIZED_FACTOR}x "
+                    "the time and memory limits")
     args = ap.parse_args()
     os.makedirs(args.workdir, exist_ok=True)
     env = dict(os.environ)
@@ -211,8 +220,10 @@ def main():
         # One case in this (fresh) process, so RUSAGE_CHILDREN is that run's own peak.
         name, backend = args.one
         case = next(c for c in load_cases(args.workdir, args.vellum, None) if c.name == name)
-        r = run_case(case, backend, args.vellum, args.workdir, env)
-        failure = judge(r)
+        factor = SANITIZED_FACTOR if args.sanitized else 1
+        case.time_limit_s *= factor
+        r = run_case(case, backend, args.vellum, args.workdir, env, args.sanitized)
+        failure = judge(r, MEMORY_LIMIT_MIB * factor)
         print(f"{r.rc}\t{r.elapsed_s:.2f}\t{r.peak_mib:.0f}")
         if failure:
             print(failure)
@@ -224,7 +235,8 @@ def main():
     for c in cases:
         for backend in c.backends:
             p = subprocess.run([sys.executable, os.path.abspath(__file__), "--vellum",
-                                args.vellum, "--workdir", args.workdir, "--one", c.name, backend],
+                                args.vellum, "--workdir", args.workdir, "--one", c.name, backend]
+                               + (["--sanitized"] if args.sanitized else []),
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
             lines = p.stdout.splitlines()
             figures = lines[0].split("\t") if lines else ["?", "?", "?"]
