@@ -11,9 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "vellum/base/bounded_read.h"
+#include "vellum/base/path_policy.h"
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/gl_backend/gl_renderer.h"
 #include "vellum/image/diff.h"
+#include "vellum/image/output_path.h"
 #include "vellum/image/png.h"
 #include "vellum/scene/work_budget.h"
 #include "vellum/svg/svg.h"
@@ -49,7 +52,8 @@ constexpr const char* kUsage =
     "                     [--font-dir DIR]... [--skip-system-fonts] [--font-family NAME]\n"
     "                     [--serif-family NAME] [--sans-serif-family NAME]\n"
     "                     [--cursive-family NAME] [--fantasy-family NAME]\n"
-    "                     [--monospace-family NAME] [--no-external] [--verbose]\n"
+    "                     [--monospace-family NAME] [--no-external] [--resources-dir DIR]...\n"
+    "                     [--verbose]\n"
     "       vellum compare A.png B.png [--diff OUT.png] [--json]\n"
     "       vellum --version | --help\n"
     "\n"
@@ -98,6 +102,9 @@ struct RenderArgs {
     bool verbose = false;
     // --no-external clears it: image elements then read no files.
     bool allow_external = true;
+    // --resources-dir DIR, repeatable: more trees image elements may read
+    // (SvgOptions::resource_dirs).
+    std::vector<std::string> resource_dirs;
 };
 
 // A whole number of pixels as text; the size may be far past any integer type (a document's
@@ -244,6 +251,9 @@ std::optional<std::string> parse_render_args(const std::vector<std::string>& arg
         } else if (a == "--no-external") {
             // image elements load data: URIs only, never files (SvgOptions::allow_external).
             args.allow_external = false;
+        } else if (a == "--resources-dir") {
+            if (!value(v)) return "missing value for --resources-dir";
+            args.resource_dirs.push_back(v);
         } else if (a == "--font-family" || a == "--serif-family" || a == "--sans-serif-family" ||
                    a == "--cursive-family" || a == "--fantasy-family" ||
                    a == "--monospace-family") {
@@ -309,6 +319,15 @@ int run_render(const std::vector<std::string>& argv) {
     const std::unique_ptr<text::FontDatabase> fonts = make_font_database(args.fonts);
     svg_options.fonts = fonts.get();
     svg_options.allow_external = args.allow_external;
+    svg_options.resource_dirs = args.resource_dirs;
+    // A folder that does not resolve allows nothing (SvgOptions::resource_dirs): say so, since
+    // its images would be refused with no other hint than --verbose's.
+    for (const std::string& dir : args.resource_dirs) {
+        if (Result<std::string> c = canonical_path(dir); !c) {
+            std::fprintf(stderr, "vellum: warning: --resources-dir %s\n",
+                         c.error().message.c_str());
+        }
+    }
     Result<SvgDocument> doc = load_svg(args.input, svg_options);
     if (!doc) return input_error(doc.error().message);
     if (args.verbose) {
@@ -320,7 +339,12 @@ int run_render(const std::vector<std::string>& argv) {
     const Scene& scene = doc->scene;
     const double w = scene.width;
     const double h = scene.height;
-    if (!(w > 0.0) || !(h > 0.0)) return input_error(svg_options.filename + ": empty document");
+    // Size errors name where the size is declared: the root element.
+    const std::string size_at =
+        scene.source.line > 0 ? svg_options.filename + ":" + std::to_string(scene.source.line) +
+                                    ":" + std::to_string(scene.source.column)
+                              : svg_options.filename;
+    if (!(w > 0.0) || !(h > 0.0)) return input_error(size_at + ": empty document (no size)");
     // The output size: --width keeps the aspect with the height rounded (resvg's harness);
     // otherwise the document size, rounded up so nothing is cut.
     double out_w = std::ceil(w);
@@ -338,16 +362,20 @@ int run_render(const std::vector<std::string>& argv) {
     const bool cairo = args.backend == "cairo";
     const double max_side = cairo ? kMaxCairoSidePx : kMaxGlSidePx;
     if (out_w > max_side || out_h > max_side || out_w * out_h > kMaxGlPixels) {
-        return input_error(svg_options.filename + ": output size " + format_px(out_w) + "x" +
-                           format_px(out_h) + " exceeds the " +
+        return input_error(size_at + ": output size " + format_px(out_w) + "x" + format_px(out_h) +
+                           " exceeds the " +
                            (cairo ? std::to_string(kMaxCairoSidePx) + " px per side limit of "
                                                                       "the cairo backend"
                                   : std::string("limit of 2^31 pixels")));
     }
     if (out_w * out_h > args.max_pixels) {
-        return input_error(svg_options.filename + ": output size " + format_px(out_w) + "x" +
-                           format_px(out_h) + " exceeds " + format_px(args.max_pixels) +
+        return input_error(size_at + ": output size " + format_px(out_w) + "x" + format_px(out_h) +
+                           " exceeds " + format_px(args.max_pixels) +
                            " pixels (raise the limit with --max-pixels N)");
+    }
+    // A bad output (a missing folder, a directory) is refused before any rendering.
+    if (const Status st = check_output_path(args.output); !st) {
+        return input_error(st.error().message);
     }
     RenderOptions options;
     options.width_px = static_cast<int>(out_w);
@@ -395,6 +423,27 @@ int run_render(const std::vector<std::string>& argv) {
     return kExitOk;
 }
 
+// A PNG for `compare`, through the bounded reader ("-" is stdin): the largest default render
+// (--max-pixels' 2^26) stored uncompressed is 256 MiB, more than any real PNG of it.
+Result<Pixmap> read_compared_png(const std::string& path) {
+    constexpr std::size_t kMaxPngFileBytes = std::size_t{256} << 20;
+    ReadOptions read;
+    read.limit_bytes = kMaxPngFileBytes;
+    read.allow_streams = true;  // compare <(vellum render ...) ref.png
+    Result<std::vector<std::uint8_t>> bytes = path == "-"
+                                                  ? read_fd_bounded(0, kMaxPngFileBytes, "<stdin>")
+                                                  : read_file_bounded(path, read);
+    if (!bytes) return bytes.error();
+    Result<Pixmap> pixmap = decode_png(*bytes);
+    if (!pixmap) {
+        Error e = pixmap.error();
+        // Name the file rather than decode_png's generic "PNG" prefix.
+        if (e.message.rfind("PNG: ", 0) == 0) e.message = e.message.substr(5);
+        return make_error(e.code, (path == "-" ? "<stdin>" : path) + ": " + e.message);
+    }
+    return pixmap;
+}
+
 int run_compare(const std::vector<std::string>& argv) {
     std::vector<std::string> files;
     std::optional<std::string> diff_path;
@@ -413,9 +462,9 @@ int run_compare(const std::vector<std::string>& argv) {
         }
     }
     if (files.size() != 2) return usage_error("compare needs exactly two PNG files");
-    Result<Pixmap> a = read_png(files[0]);
+    Result<Pixmap> a = read_compared_png(files[0]);
     if (!a) return input_error(a.error().message);
-    Result<Pixmap> b = read_png(files[1]);
+    Result<Pixmap> b = read_compared_png(files[1]);
     if (!b) return input_error(b.error().message);
     const DiffStats s = compare_images(*a, *b);
     if (diff_path) {

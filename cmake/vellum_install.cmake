@@ -42,7 +42,7 @@ install(FILES ${PROJECT_BINARY_DIR}/VellumConfig.cmake
 # Requires.private / Libs.private, as pkg-config's convention has it: a shared Vellum carries
 # them itself (`pkg-config --libs vellum`), a static one needs them on the caller's link line
 # (`pkg-config --static --libs vellum`).
-set(vellum_pc_modules svg gl_backend cairo_ref scene text fill image vector)
+set(vellum_pc_modules svg gl_backend cairo_ref scene text fill image vector base)
 set(VELLUM_PC_LIBS "")
 foreach(module IN LISTS vellum_pc_modules)
     if(module IN_LIST vellum_modules)

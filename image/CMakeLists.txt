@@ -4,6 +4,7 @@ vellum_module(image
     SOURCES
         src/pixmap.cpp
         src/png.cpp
+        src/output_file.cpp
         src/jpeg.cpp
         src/diff.cpp
         src/halftone.cpp

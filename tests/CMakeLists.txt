@@ -18,7 +18,7 @@ function(vellum_test name)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
-set(suites vector fill text image scene cairo_ref)
+set(suites base vector fill text image scene cairo_ref)
 if(VELLUM_WITH_SVG)
     list(APPEND suites svg cli robustness conformance)
 endif()

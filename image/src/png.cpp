@@ -8,11 +8,8 @@
 
 #include "vellum/image/png.h"
 
-#include <fcntl.h>
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -21,6 +18,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "output_file.h"
 
 namespace vellum {
 namespace {
@@ -215,85 +214,8 @@ Error png_failure(ErrorCode code, const std::string& where, const ErrorSink& err
     return make_error(code, where + ": " + (err.failed ? err.message : "libpng out of memory"));
 }
 
-// A file opened for writing: a temporary sibling of the destination, renamed over it on
-// commit and removed otherwise, so a failed write never leaves a partial file; or stdout.
-class OutputFile {
-  public:
-    OutputFile() = default;
-    OutputFile(const OutputFile&) = delete;
-    OutputFile& operator=(const OutputFile&) = delete;
-    ~OutputFile() { abandon(); }
-
-    Status open(const std::string& path) {
-        path_ = path;
-        if (path == "-") {
-            file_ = stdout;
-            return Ok{};
-        }
-        // O_EXCL on a name unique to this process and call; 0666 so the umask applies as for
-        // any file the user creates (mkstemp would force 0600).
-        static std::atomic<unsigned> counter{0};
-        for (int attempt = 0; attempt < 100; ++attempt) {
-            temp_ = path + ".tmp" + std::to_string(::getpid()) + "-" +
-                    std::to_string(counter.fetch_add(1));
-            const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-            if (fd >= 0) {
-                file_ = ::fdopen(fd, "wb");
-                if (file_ == nullptr) {
-                    ::close(fd);
-                    break;
-                }
-                return Ok{};
-            }
-            if (errno != EEXIST) break;
-        }
-        const std::string reason = std::strerror(errno);
-        ::unlink(temp_.c_str());
-        temp_.clear();
-        return make_error(ErrorCode::kIo, path + ": cannot create: " + reason);
-    }
-
-    std::FILE* file() const { return file_; }
-
-    // Flushes, closes and moves the temporary file into place.
-    Status commit() {
-        if (file_ == stdout) {
-            file_ = nullptr;
-            if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
-                return make_error(ErrorCode::kIo, "stdout: write failed");
-            }
-            return Ok{};
-        }
-        std::FILE* f = std::exchange(file_, nullptr);
-        const bool write_ok = std::fflush(f) == 0 && std::ferror(f) == 0;
-        const bool close_ok = std::fclose(f) == 0;
-        if (!write_ok || !close_ok) {
-            const std::string reason = std::strerror(errno);
-            abandon();
-            return make_error(ErrorCode::kIo, path_ + ": write failed: " + reason);
-        }
-        if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-            const std::string reason = std::strerror(errno);
-            abandon();
-            return make_error(ErrorCode::kIo, path_ + ": cannot rename into place: " + reason);
-        }
-        temp_.clear();
-        return Ok{};
-    }
-
-    // Closes and removes the temporary file (stdout is left open: bytes already sent stay).
-    void abandon() {
-        if (file_ != nullptr && file_ != stdout) std::fclose(file_);
-        file_ = nullptr;
-        if (!temp_.empty()) ::unlink(temp_.c_str());
-        temp_.clear();
-    }
-
-  private:
-    std::string path_;
-    std::string temp_;
-    std::FILE* file_ = nullptr;
-};
+// Output files (the temporary sibling, write-through for devices): output_file.h.
+using detail::OutputFile;
 
 // A PNG encoder over WriteContext that owns the libpng structs.
 class Encoder {

@@ -1,6 +1,7 @@
-// The `image` element's data (image.h): data: URIs (RFC 2397), file references, decoding by
-// signature, and placement through preserveAspectRatio (SVG 2 §8.2's viewBox mapping with
-// the image's intrinsic box as the viewBox).
+// The `image` element's data (image.h): data: URIs (RFC 2397), file references under the
+// file-access policy (svg.h's SvgOptions: the document's folder and resource_dirs, regular files
+// only, librsvg's rule), decoding by signature, and placement through preserveAspectRatio (SVG 2
+// §8.2's viewBox mapping with the image's intrinsic box as the viewBox).
 
 #include "image.h"
 
@@ -10,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -18,6 +18,8 @@
 #include <variant>
 
 #include "masking.h"
+#include "vellum/base/bounded_read.h"
+#include "vellum/base/path_policy.h"
 #include "vellum/image/jpeg.h"
 #include "vellum/image/png.h"
 #include "vellum/vector/path_builder.h"
@@ -298,6 +300,52 @@ Result<ImageContent> decode_image(std::span<const std::uint8_t> bytes, std::stri
 
 namespace {
 
+// The canonical folders whose trees `image` may read (SvgOptions: base_dir, resource_dirs);
+// one that does not resolve allows nothing.
+std::vector<std::string> allowed_roots(const SvgOptions& options) {
+    std::vector<std::string> roots;
+    if (!options.base_dir.empty()) {
+        if (Result<std::string> c = canonical_path(options.base_dir)) roots.push_back(*c);
+    }
+    for (const std::string& dir : options.resource_dirs) {
+        if (Result<std::string> c = canonical_path(dir)) roots.push_back(*c);
+    }
+    return roots;
+}
+
+// An error that reads "PATH: reason", as the other image messages say it: "image 'NAME': reason".
+Error image_error(Error e, const std::string& path, const std::string& named) {
+    if (e.message.rfind(path, 0) == 0) {
+        e.message = "image '" + named + "'" + e.message.substr(path.size());
+    }
+    return e;
+}
+
+// A parse error about a referenced file, without the file's text: libxml2 quotes tag names
+// and the PNG checks quote chunk types, so a local file read as an image would show its
+// content through --verbose. The file, the position (for SVG) and the format remain.
+Error without_file_text(const Error& error, const std::string& file) {
+    std::string_view m = error.message;
+    std::string where = file;
+    std::string format = "SVG";
+    if (m.rfind(file + ":", 0) == 0) {
+        // "FILE:LINE:COL: ..." from parse_svg: keep LINE:COL.
+        m.remove_prefix(file.size() + 1);
+        const std::size_t colon = m.find(':');
+        const std::size_t end = colon == std::string_view::npos ? colon : m.find(':', colon + 1);
+        const std::string_view pos = m.substr(0, end);
+        if (end != std::string_view::npos && !pos.empty() &&
+            pos.find_first_not_of("0123456789:") == std::string_view::npos) {
+            where += ":" + std::string(pos);
+        }
+    } else if (m.rfind("PNG", 0) == 0) {
+        format = "PNG";
+    } else if (lower(m.substr(0, 4)) == "jpeg") {
+        format = "JPEG";
+    }
+    return make_error(ErrorCode::kParse, where + ": not a valid " + format + " image");
+}
+
 Result<ImageContent> load_uncached(std::string_view href, const SvgOptions& options) {
     if (href.size() >= 5 && lower(href.substr(0, 5)) == "data:") {
         std::string type;
@@ -320,24 +368,41 @@ Result<ImageContent> load_uncached(std::string_view href, const SvgOptions& opti
     }
     std::filesystem::path file(std::string{path});
     if (file.is_relative()) file = std::filesystem::path(options.base_dir) / file;
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return make_error(ErrorCode::kIo, "cannot open image '" + file.string() + "'");
-    std::vector<std::uint8_t> bytes;
-    std::array<char, 65536> chunk{};
-    while (in) {
-        in.read(chunk.data(), chunk.size());
-        bytes.insert(bytes.end(), chunk.data(), chunk.data() + in.gcount());
-        if (bytes.size() > kMaxImageBytes) {
-            return make_error(ErrorCode::kLimit,
-                              "image '" + file.string() + "' is larger than 64 MiB (limit)");
-        }
+    const std::string named = file.string();
+    const std::vector<std::string> roots = allowed_roots(options);
+    if (roots.empty()) {
+        return make_error(ErrorCode::kInvalid,
+                          "image '" + named +
+                              "' is not loaded: the document has no folder (stdin) and no "
+                              "resource folder is given (--resources-dir)");
     }
+    // The policy is checked on the canonical path, so neither ".." nor a symlink leads out.
+    Result<std::string> canonical = canonical_path(named);
+    if (!canonical) return image_error(canonical.error(), named, named);
+    if (!path_is_within_any(*canonical, roots)) {
+        return make_error(ErrorCode::kInvalid,
+                          "image '" + named +
+                              "' is outside the document's folder and the resource folders "
+                              "(not loaded; widen with --resources-dir)");
+    }
+    // Regular files only (a FIFO would block, a device never end), bounded, named by the
+    // reference in messages.
+    ReadOptions read;
+    read.limit_bytes = kMaxImageBytes;
+    Result<std::vector<std::uint8_t>> bytes = read_file_bounded(*canonical, read);
+    if (!bytes) return image_error(bytes.error(), *canonical, named);
     SvgOptions nested = options;
-    nested.filename = file.string();
+    nested.filename = named;
     nested.base_dir = file.parent_path().string();
+    // The top document's allowed trees stay the nested document's (its own folder is inside).
+    nested.resource_dirs = roots;
     std::string ext = lower(file.extension().string());
     const std::string type = ext == ".svg" || ext == ".svgz" ? "image/svg+xml" : "";
-    return decode_image(bytes, type, nested);
+    Result<ImageContent> content = decode_image(*bytes, type, nested);
+    if (!content && content.error().code == ErrorCode::kParse) {
+        return without_file_text(content.error(), named);
+    }
+    return content;
 }
 
 }  // namespace

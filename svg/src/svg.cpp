@@ -8,14 +8,13 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
-#include <iostream>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -33,6 +32,7 @@
 #include "paint_server.h"
 #include "style.h"
 #include "text.h"
+#include "vellum/base/bounded_read.h"
 #include "vellum/svg/path_data.h"
 #include "vellum/vector/dash.h"
 #include "vellum/vector/path_builder.h"
@@ -416,6 +416,7 @@ class Builder {
             height = kDefaultSize;
             root_group.children.clear();
         }
+        out.scene.source = element_pos(root);
         out.scene.width = static_cast<float>(*width);
         out.scene.height = static_cast<float>(*height);
         out.diagnostics = std::move(diagnostics_);
@@ -1847,28 +1848,31 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) 
 }
 
 Result<SvgDocument> load_svg(const std::string& path, SvgOptions options) {
-    std::string text;
-    if (path == "-") {
-        text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-        if (std::cin.bad()) return make_error(ErrorCode::kIo, "<stdin>: read failed");
-    } else {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) return make_error(ErrorCode::kIo, path + ": cannot open file");
-        in.seekg(0, std::ios::end);
-        const std::streamoff size = in.tellg();
-        if (size > static_cast<std::streamoff>(kMaxDocumentBytes)) {
-            return make_error(ErrorCode::kLimit,
-                              path + ":1:1: document is larger than the 64 MiB limit");
-        }
-        in.seekg(0, std::ios::beg);
-        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-        if (in.bad()) return make_error(ErrorCode::kIo, path + ": read failed");
+    const bool from_stdin = path == "-";
+    if (!from_stdin) {
         if (options.filename == SvgOptions{}.filename) options.filename = path;
         if (options.base_dir.empty()) {
-            options.base_dir = std::filesystem::path(path).parent_path().string();
+            const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+            options.base_dir = folder.empty() ? "." : folder.string();
         }
     }
-    return parse_svg(text, options);
+    // One bounded reader for files, FIFOs and stdin alike (bounded_read.h): it stops one byte
+    // past the limit, whatever size the file claims (a device says 0, a pipe nothing).
+    ReadOptions read;
+    read.limit_bytes = kMaxDocumentBytes;
+    read.allow_streams = true;  // Users pipe documents in: /dev/stdin, a named pipe.
+    Result<std::vector<std::uint8_t>> bytes =
+        from_stdin ? read_fd_bounded(STDIN_FILENO, kMaxDocumentBytes, options.filename)
+                   : read_file_bounded(path, read);
+    if (!bytes) {
+        if (bytes.error().code != ErrorCode::kLimit) return bytes.error();
+        // The document's errors all read FILE:LINE:COL (parse_svg's own size check says the same).
+        return make_error(ErrorCode::kLimit, options.filename +
+                                                 ":1:1: document is larger than the " +
+                                                 format_byte_limit(kMaxDocumentBytes) + " limit");
+    }
+    return parse_svg(std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size()),
+                     options);
 }
 
 std::optional<Color> parse_svg_color(std::string_view text) { return detail::parse_color(text); }

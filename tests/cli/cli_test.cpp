@@ -384,3 +384,119 @@ TEST_F(Cli, HalftoneFlags) {
 
 }  // namespace
 }  // namespace vellum
+
+namespace vellum {
+namespace {
+
+// --resources-dir (SvgOptions::resource_dirs): an image outside the document's folder is
+// refused by default, with a warning, and drawn once its folder is given.
+TEST_F(Cli, ResourcesDirWidensTheImagePolicy) {
+    EXPECT_NE(run("--help").out.find("--resources-dir DIR"), std::string::npos);
+    fs::create_directories(dir_ / "doc");
+    fs::create_directories(dir_ / "res");
+    std::ofstream(dir_ / "res" / "green.svg")
+        << "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
+           "<rect width='10' height='10' fill='#00ff00'/></svg>";
+    const fs::path doc = dir_ / "doc" / "doc.svg";
+    std::ofstream(doc) << "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n"
+                          "  <image width='10' height='10' href='../res/green.svg'/>\n</svg>\n";
+    const fs::path png = dir_ / "out.png";
+    const std::string base =
+        "render " + quote(doc.string()) + " -o " + quote(png.string()) + " --backend cairo";
+    const RunResult refused = run(base + " --verbose");
+    ASSERT_EQ(refused.exit_code, 0) << refused.err;
+    // The warning points at the href attribute (line 2), and names the file it refused.
+    EXPECT_NE(refused.err.find(doc.string() + ":2:"), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("image not rendered: image '" + doc.parent_path().string() +
+                               "/../res/green.svg' is outside"),
+              std::string::npos)
+        << refused.err;
+    EXPECT_NE(refused.err.find("is outside the document's folder"), std::string::npos)
+        << refused.err;
+    EXPECT_EQ(read_png(png.string())->at(5, 5), (Rgba8{0, 0, 0, 0}));
+    const RunResult widened =
+        run(base + " --verbose --resources-dir " + quote((dir_ / "res").string()));
+    ASSERT_EQ(widened.exit_code, 0) << widened.err;
+    EXPECT_EQ(widened.err.find("image not rendered"), std::string::npos) << widened.err;
+    EXPECT_EQ(read_png(png.string())->at(5, 5), (Rgba8{0, 255, 0, 255}));
+    // From stdin the document has no folder: only --resources-dir trees.
+    const std::string abs = (dir_ / "res" / "green.svg").string();
+    const fs::path piped = dir_ / "piped.svg";
+    std::ofstream(piped) << "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
+                            "<image width='10' height='10' href='" +
+                                abs + "'/></svg>";
+    const std::string from_stdin =
+        "render - -o " + quote(png.string()) + " --backend cairo --verbose";
+    const RunResult none = run(from_stdin, piped.string());
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    EXPECT_NE(none.err.find("has no folder"), std::string::npos) << none.err;
+    const RunResult some =
+        run(from_stdin + " --resources-dir " + quote((dir_ / "res").string()), piped.string());
+    ASSERT_EQ(some.exit_code, 0) << some.err;
+    EXPECT_EQ(read_png(png.string())->at(5, 5), (Rgba8{0, 255, 0, 255}));
+    EXPECT_EQ(run(base + " --resources-dir").exit_code, 2);
+    // A folder that does not exist is a warning (it allows nothing).
+    const RunResult typo = run(base + " --resources-dir " + quote((dir_ / "nope").string()));
+    EXPECT_EQ(typo.exit_code, 0);
+    EXPECT_NE(typo.err.find("vellum: warning: --resources-dir " + (dir_ / "nope").string() +
+                            ": No such file or directory"),
+              std::string::npos)
+        << typo.err;
+}
+
+// Every error names the file and the reason (issue #12, "Messages").
+TEST_F(Cli, MessagesNameTheFileAndTheReason) {
+    const fs::path png = dir_ / "out.png";
+    const std::string to = " -o " + quote(png.string()) + " --backend cairo";
+    const std::string missing = (dir_ / "absent.svg").string();
+    EXPECT_EQ(run("render " + quote(missing) + to).err,
+              "vellum: error: " + missing + ": No such file or directory\n");
+    EXPECT_EQ(run("render " + quote(dir_.string()) + to).err,
+              "vellum: error: " + dir_.string() + ": is a directory\n");
+    EXPECT_EQ(run("render /dev/zero" + to).err,
+              "vellum: error: /dev/zero:1:1: document is larger than the 64 MiB limit\n");
+    EXPECT_FALSE(fs::exists(png));
+    // The output size names the root element, where the size is declared.
+    const fs::path huge = dir_ / "huge.svg";
+    std::ofstream(huge) << "<?xml version='1.0'?>\n<!-- big -->\n  <svg "
+                           "xmlns='http://www.w3.org/2000/svg' width='20000' height='20000'/>\n";
+    const RunResult size = run("render " + quote(huge.string()) + to);
+    EXPECT_EQ(
+        size.err.rfind("vellum: error: " + huge.string() + ":3:3: output size 20000x20000", 0), 0u)
+        << size.err;
+    // Output paths: the folder and the reason, refused before rendering.
+    const fs::path nowhere = dir_ / "no" / "such" / "x.png";
+    const RunResult folder =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(nowhere.string()));
+    EXPECT_EQ(folder.exit_code, 1);
+    EXPECT_EQ(folder.err, "vellum: error: " + nowhere.string() + ": cannot create a file in '" +
+                              nowhere.parent_path().string() + "': No such file or directory\n");
+    const RunResult is_dir =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(dir_.string()));
+    EXPECT_EQ(is_dir.err, "vellum: error: " + dir_.string() + ": is a directory\n");
+    EXPECT_EQ(run("compare " + quote(missing) + " " + quote(missing)).err,
+              "vellum: error: " + missing + ": No such file or directory\n");
+}
+
+// -o follows a symlink (the target gets the PNG, the link stays) and writes devices through.
+TEST_F(Cli, OutputFollowsSymlinksAndWritesDevicesThrough) {
+    const fs::path target = dir_ / "target.png";
+    std::ofstream(target) << "old";
+    const fs::path link = dir_ / "link.png";
+    fs::create_symlink("target.png", link);
+    const std::string in = "render " + quote(fixture("solid-rect.svg")) + " --backend cairo -o ";
+    ASSERT_EQ(run(in + quote(link.string())).exit_code, 0);
+    EXPECT_TRUE(fs::is_symlink(link));
+    ASSERT_TRUE(read_png(target.string()).ok());
+    // /dev/null stays the device (as root, a rename over it would replace the system's).
+    ASSERT_EQ(run(in + "/dev/null").exit_code, 0);
+    EXPECT_TRUE(fs::is_character_file(fs::symlink_status("/dev/null")));
+    const RunResult full = run(in + "/dev/full");
+    EXPECT_EQ(full.exit_code, 1);
+    EXPECT_NE(full.err.find("/dev/full: write failed: No space left on device"), std::string::npos)
+        << full.err;
+    EXPECT_TRUE(fs::is_character_file(fs::symlink_status("/dev/full")));
+}
+
+}  // namespace
+}  // namespace vellum

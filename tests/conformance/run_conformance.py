@@ -47,7 +47,9 @@ def main():
         '--font-family', shlex.quote('Noto Serif'), '--serif-family', shlex.quote('Noto Serif'),
         '--sans-serif-family', shlex.quote('Noto Sans'), '--cursive-family', 'Yellowtail',
         '--fantasy-family', shlex.quote('Sedgwick Ave Display'),
-        '--monospace-family', shlex.quote('Noto Mono')])
+        '--monospace-family', shlex.quote('Noto Mono'),
+        # The corpus's images live in resources/, beside the tests' folders.
+        '--resources-dir', shlex.quote(os.path.join(conformance, 'resvg', 'resources'))])
     os.makedirs(args.workdir, exist_ok=True)
     tsv = os.path.join(args.workdir, 'results.tsv')
     diffdir = os.path.join(args.workdir, 'diff')

@@ -4,5 +4,6 @@ vellum_test(image_tests
         diff_test.cpp
         jpeg_test.cpp
         halftone_test.cpp
+        output_path_test.cpp
     DEPS vellum::image PNG::PNG
     LABEL image)

@@ -1,5 +1,6 @@
 vellum_test(svg_tests
     SOURCES
+        image_policy_test.cpp
         path_data_test.cpp
         structure_test.cpp
         svg_test.cpp

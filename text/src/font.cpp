@@ -9,10 +9,9 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
 #include "font_impl.h"
+#include "vellum/base/bounded_read.h"
 #include "vellum/text/font.h"
 
 namespace vellum::text {
@@ -28,12 +27,15 @@ bool contains_word(std::string_view haystack, std::string_view needle) {
     return h.find(n) != std::string::npos;
 }
 
+// Font files are read whole (FreeType works on the bytes in memory). The largest real ones are
+// CJK collections of about 120 MB (Noto Sans CJK .ttc), hence a limit past the default's.
+constexpr std::size_t kMaxFontFileBytes = std::size_t{256} << 20;
+
 Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return make_error(ErrorCode::kIo, "cannot open font file " + path.string());
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                    std::istreambuf_iterator<char>());
-    if (in.bad()) return make_error(ErrorCode::kIo, "cannot read font file " + path.string());
+    ReadOptions options;
+    options.limit_bytes = kMaxFontFileBytes;
+    Result<std::vector<std::uint8_t>> bytes = read_file_bounded(path.string(), options);
+    if (!bytes) return make_error(bytes.error().code, "font file " + bytes.error().message);
     return bytes;
 }
 

@@ -120,6 +120,9 @@ struct Scene {
     float width = 0.0f;
     float height = 0.0f;
     Group root;
+    /// Where the size was declared: the SVG reader sets it to the root element's start tag, so
+    /// an error about the output size can name FILE:LINE:COL. Default: 0:0 (unknown).
+    SourcePos source;
 };
 
 }  // namespace vellum

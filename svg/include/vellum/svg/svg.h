@@ -29,11 +29,21 @@ struct SvgOptions {
     /// thread-safe, so one document at a time). Not owned: it must outlive the parse. When
     /// null, text elements are skipped with a diagnostic. Default: nullptr.
     text::FontDatabase* fonts = nullptr;
-    /// The directory relative `image` references resolve against. load_svg() sets it to the
-    /// file's directory when empty; empty means the current directory. Default: "".
+    /// The document's folder. Relative `image` references resolve against it, and files in it
+    /// and below may be read (librsvg's policy; resource_dirs widens it). load_svg() sets it to
+    /// the file's folder when empty ("." for a bare file name). Empty means the document has
+    /// no folder (stdin, a string given to parse_svg): references then resolve against the
+    /// current directory, but only files under resource_dirs are read. Default: "".
     std::string base_dir;
-    /// Whether `image` may read files (relative or file: references); data: URIs always
-    /// load. The CLI's --no-external turns it off. Default: true.
+    /// Folders whose trees `image` may read besides base_dir's; the CLI's --resources-dir adds
+    /// one each time it is given. Every path is checked after its symlinks and ".." are
+    /// resolved (canonical paths), so neither leads out of an allowed tree; a folder that does
+    /// not exist allows nothing. Default: none.
+    std::vector<std::string> resource_dirs;
+    /// Whether `image` may read files at all (relative, absolute or file: references, within
+    /// the folders above); data: URIs always load. Only regular files are opened (never a
+    /// FIFO or device), and a file's content never appears in a message. The CLI's
+    /// --no-external turns it off. Default: true.
     bool allow_external = true;
 };
 
@@ -48,7 +58,11 @@ struct SvgDocument {
 /// SVG says to ignore become diagnostics, and the rest renders.
 Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options = {});
 
-/// Reads and parses a file ("-" reads stdin).
+/// Reads and parses a file ("-" reads stdin; a FIFO or /dev/stdin may be named too) through
+/// the bounded reader (vellum/base/bounded_read.h): past 64 MiB it is an error
+/// ("FILE:1:1: document is larger than the 64 MiB limit"), as is a directory or a file that
+/// cannot be opened ("FILE: No such file or directory"). Sets options.filename to `path` when
+/// it is the default and options.base_dir to the file's folder when empty.
 Result<SvgDocument> load_svg(const std::string& path, SvgOptions options = {});
 
 /// Parses a CSS colour as SVG's fill accepts it (keywords, #rgb, #rgba, #rrggbb, #rrggbbaa,
