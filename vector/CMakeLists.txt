@@ -6,6 +6,7 @@ vellum_module(vector
         src/path_builder.cpp
         src/flatten.cpp
         src/winding.cpp
+        src/contains.cpp
         src/stroke.cpp
         src/dash.cpp
     PUBLIC_DEPS glm::glm vellum::base)

@@ -7,5 +7,6 @@ vellum_test(vector_tests
         flatten_test.cpp
         stroke_test.cpp
         dash_test.cpp
+        contains_test.cpp
     DEPS vellum::vector
     LABEL vector)

@@ -60,6 +60,10 @@ class Path {
     Rect tight_bounds() const;
     /// The path with every point mapped by t (curves stay curves: affine maps preserve them).
     Path transformed(const Transform& t) const;
+    /// True when p is inside the path's fill area under `rule`, every subpath treated as
+    /// closed: the exact winding number of winding.h (curves not flattened). Points exactly on
+    /// the boundary may count either way. Default rule: kNonZero.
+    bool contains(Point p, FillRule rule = FillRule::kNonZero) const;
 
     /// Calls f(verb, pts) for each verb, where pts holds the verb's start point first
     /// (the current point; for kMove the point itself) followed by its points: kMove {p},

@@ -11,9 +11,7 @@ namespace vellum {
 /// -1 (a downward crossing of the ray towards +x counts +1). Double precision throughout.
 int winding_number(const Path& path, Point p);
 
-/// True when p is inside `path` under `rule`.
-inline bool contains(const Path& path, Point p, FillRule rule) {
-    return is_inside(winding_number(path, p), rule);
-}
+/// True when p is inside `path` under `rule`: path.contains(p, rule), as a free function.
+inline bool contains(const Path& path, Point p, FillRule rule) { return path.contains(p, rule); }
 
 }  // namespace vellum
