@@ -10,3 +10,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stipples.cpp)
         PRIVATE vellum::scene vellum::gl_backend vellum::cairo_ref vellum::image)
     vellum_target_defaults(stipples)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/canvas_tour.cpp)
+    # Every Canvas call and hit testing, rendered by GL and Cairo and compared (issue #14).
+    add_executable(canvas_tour canvas_tour.cpp)
+    target_link_libraries(canvas_tour
+        PRIVATE vellum::scene vellum::svg vellum::gl_backend vellum::cairo_ref vellum::image)
+    vellum_target_defaults(canvas_tour)
+endif()

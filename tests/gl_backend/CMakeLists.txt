@@ -44,3 +44,10 @@ vellum_test(gl_halftone_tests
         gl_halftone_test.cpp
     DEPS vellum::gl_backend vellum::cairo_ref vellum::image vellum::vector
     LABEL gl_backend)
+
+# Canvas (issue #14 item 3): every drawing call against Cairo, with probes of what each means.
+vellum_test(gl_canvas_tests
+    SOURCES
+        gl_canvas_test.cpp
+    DEPS vellum::gl_backend vellum::cairo_ref vellum::image vellum::scene vellum::svg vellum::text
+    LABEL gl_backend)
