@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -84,13 +85,14 @@ void expect_matches_cairo(const std::string& name, const Scene& scene, const Ren
     const Pair p = render_both(scene, o);
     const test::Tolerance tol = test::tolerance_for(o.antialias);
     const DiffStats d = compare_images(p.cairo, p.gl, tol.threshold);
-    const double edge_percent =
-        100.0 * static_cast<double>(d.edge_pixels_over) / static_cast<double>(d.pixel_count);
-    const bool ok = d.interior_pixels_over == 0 && d.mean_abs_diff <= tol.max_mean &&
-                    edge_percent <= tol.max_edge_percent;
+    const bool ok = test::within(d, tol);
     EXPECT_TRUE(ok) << name << ": interior over " << d.interior_pixels_over << ", edge over "
-                    << edge_percent << "%, mean " << d.mean_abs_diff << ", max "
+                    << test::edge_percent(d) << "%, mean " << d.mean_abs_diff << ", max "
                     << d.max_channel_diff << " (cairo " << cairo_version_string() << ")";
+    if (std::getenv("VELLUM_TEST_STATS") != nullptr) {
+        std::cout << "STATS " << name << " mean " << d.mean_abs_diff << " edge% "
+                  << test::edge_percent(d) << " max " << d.max_channel_diff << "\n";
+    }
     if (!ok || std::getenv("VELLUM_TEST_DUMP") != nullptr) {
         const std::string base = test::out_dir("gl_canvas") + "/" + name;
         (void)write_png(p.gl, base + "_out.png");

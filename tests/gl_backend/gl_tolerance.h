@@ -4,6 +4,7 @@
 // tests. Interior pixels (away from the reference's edges) must always match within the
 // threshold; edges get the budget.
 
+#include "vellum/image/diff.h"
 #include "vellum/scene/renderer.h"
 
 namespace vellum::test {
@@ -30,6 +31,20 @@ inline Tolerance tolerance_for(Antialias aa) {
             return {25, 3.0, 4.0};
     }
     return {};
+}
+
+/// Edge pixels over the threshold, % of all pixels (what max_edge_percent bounds).
+inline double edge_percent(const DiffStats& d) {
+    return d.pixel_count == 0 ? 0.0
+                              : 100.0 * static_cast<double>(d.edge_pixels_over) /
+                                    static_cast<double>(d.pixel_count);
+}
+
+/// True when `d` (compare_images at tol.threshold) is within the class: no interior pixel
+/// over, the mean and the edge share within their bounds.
+inline bool within(const DiffStats& d, const Tolerance& tol) {
+    return d.interior_pixels_over == 0 && d.mean_abs_diff <= tol.max_mean &&
+           edge_percent(d) <= tol.max_edge_percent;
 }
 
 /// "Analytic", "Msaa", "None": for test names and output files.
