@@ -17,9 +17,10 @@ enum class HitPart : std::uint8_t {
 
 /// How hit_test() decides.
 struct HitTestOptions {
-    /// Curves are flattened within this distance, in document user units (mapped into each
-    /// node's coordinates by its transform's scale), so points nearer an edge than that may
-    /// count either way. Default: 0.1 (the renderers' 0.1 px at a view scale of 1).
+    /// Stroke outlines flatten curves within this distance, in document user units (mapped
+    /// into each node's coordinates by its transform's scale), so points nearer a stroke's
+    /// edge than that may count either way; fills are tested on the exact curves. Default: 0.1
+    /// (the renderers' 0.1 px at a view scale of 1).
     float tolerance = 0.1f;
 };
 
