@@ -8,11 +8,13 @@ vellum_test(scene_tests
 target_compile_definitions(scene_tests PRIVATE
     VELLUM_SHARED_FONTS_DIR="${VELLUM_SHARED_DIR}/conformance/resvg/fonts")
 
-# The work budget (scene/work_budget.h), checked on parsed documents too: the fixtures, the
-# perf scenes and the resvg corpus of ../shared (skipped when absent).
-vellum_test(work_budget_tests
-    SOURCES
-        work_budget_test.cpp
-    DEPS vellum::scene vellum::svg vellum::text
-    LABEL scene)
-target_compile_definitions(work_budget_tests PRIVATE VELLUM_SHARED_DIR="${VELLUM_SHARED_DIR}")
+if(VELLUM_WITH_SVG)
+    # The work budget (scene/work_budget.h), checked on parsed documents too: the fixtures, the
+    # perf scenes and the resvg corpus of ../shared (skipped when absent).
+    vellum_test(work_budget_tests
+        SOURCES
+            work_budget_test.cpp
+        DEPS vellum::scene vellum::svg vellum::text
+        LABEL scene)
+    target_compile_definitions(work_budget_tests PRIVATE VELLUM_SHARED_DIR="${VELLUM_SHARED_DIR}")
+endif()

@@ -48,7 +48,8 @@ struct HitResult {
 /// the topmost visible shape of the mask's content there decides (clip paths are shapes too,
 /// and their own clips nest), and in a luminance mask a shape of a solid colour of luminance 0
 /// masks the point out (gradients and patterns let it through: the test does not sample
-/// paints). nullopt when nothing is hit.
+/// paints). nullopt when nothing is hit. It only reads the scene: several threads may hit-test
+/// one scene at once.
 std::optional<HitResult> hit_test(const Scene& scene, Point point,
                                   const HitTestOptions& options = {});
 /// hit_test() on a group (the scene's root or any subtree), `point` in the coordinates of the
