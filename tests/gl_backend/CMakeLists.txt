@@ -47,11 +47,13 @@ vellum_test(gl_halftone_tests
 
 # Threads (issue #14 item 5): several threads, each with its own GL and Cairo renderer, give
 # the bytes of one thread; .ci/run builds and runs it under ThreadSanitizer too.
-vellum_test(thread_tests
-    SOURCES
-        threads_test.cpp
-    DEPS vellum::gl_backend vellum::cairo_ref vellum::svg vellum::text vellum::image
-    LABEL threads)
+if(VELLUM_WITH_SVG)
+    vellum_test(thread_tests
+        SOURCES
+            threads_test.cpp
+        DEPS vellum::gl_backend vellum::cairo_ref vellum::svg vellum::text vellum::image
+        LABEL threads)
+endif()
 
 # Canvas (issue #14 item 3): every drawing call against Cairo, with probes of what each means;
 # draw_scene is shown with a parsed SVG document.
