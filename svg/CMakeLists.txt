@@ -5,8 +5,11 @@ vellum_module(svg
     SOURCES
         src/color_parser.cpp
         src/css.cpp
+        src/css_match.cpp
         src/hatch.cpp
+        src/href_chain.cpp
         src/image.cpp
+        src/markup_scan.cpp
         src/masking.cpp
         src/number_parser.cpp
         src/paint_server.cpp

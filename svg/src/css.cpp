@@ -195,10 +195,13 @@ std::optional<Selector> parse_selector(std::string_view text) {
     return SelectorParser(trim(text)).parse();
 }
 
-std::vector<CssRule> parse_style_sheet(std::string_view text, std::size_t first_order) {
+std::vector<CssRule> parse_style_sheet(std::string_view text, std::size_t first_order,
+                                       const StyleSheetLimits& limits, bool* truncated) {
     const std::string clean = strip_comments(text);
     const std::string_view s(clean);
     std::vector<CssRule> out;
+    std::size_t declarations = 0;
+    if (truncated != nullptr) *truncated = false;
     std::size_t order = first_order;
     std::size_t i = 0;
     while (i < s.size()) {
@@ -247,6 +250,12 @@ std::vector<CssRule> parse_style_sheet(std::string_view text, std::size_t first_
         }
         if (valid) {
             for (Selector& sel : selectors) {
+                if (out.size() == limits.max_rules ||
+                    decls.size() > limits.max_declarations - declarations) {
+                    if (truncated != nullptr) *truncated = true;
+                    return out;
+                }
+                declarations += decls.size();
                 out.push_back(CssRule{std::move(sel), decls, order++});
             }
         }

@@ -57,11 +57,23 @@ struct CssRule {
     std::size_t order = 0;
 };
 
+/// Bounds on what parse_style_sheet returns: a selector list copies its declarations into
+/// each of its rules, so a small sheet could otherwise make rules × declarations copies.
+struct StyleSheetLimits {
+    /// Rules returned at most. Default: no limit.
+    std::size_t max_rules = static_cast<std::size_t>(-1);
+    /// Declarations over all returned rules at most. Default: no limit.
+    std::size_t max_declarations = static_cast<std::size_t>(-1);
+};
+
 /// Parses a style sheet. Comments, @-rules (with or without a block) and rules whose selector
 /// uses something unsupported (pseudo-elements, sibling combinators, pseudo-classes other than
 /// :first-child) are skipped, as CSS drops what it cannot parse. `first_order` numbers the
-/// rules from there, so several <style> elements keep document order.
-std::vector<CssRule> parse_style_sheet(std::string_view text, std::size_t first_order = 0);
+/// rules from there, so several <style> elements keep document order. Parsing stops before a
+/// rule past `limits`; `truncated` (when given) says whether it did.
+std::vector<CssRule> parse_style_sheet(std::string_view text, std::size_t first_order = 0,
+                                       const StyleSheetLimits& limits = {},
+                                       bool* truncated = nullptr);
 
 /// Parses one selector (no list). nullopt when unsupported or malformed.
 std::optional<Selector> parse_selector(std::string_view text);

@@ -28,27 +28,6 @@ float f(double v) { return static_cast<float>(v); }
 
 bool usable_box(const Rect& b) { return !b.is_empty() && b.width() > 0.0f && b.height() > 0.0f; }
 
-// The value of `name` on the first element of the chain that has it.
-std::optional<std::string> chain_attr(const std::vector<const xmlNode*>& chain, const char* name) {
-    for (const xmlNode* n : chain) {
-        if (std::optional<std::string> v = xml::attribute(n, name)) return v;
-    }
-    return std::nullopt;
-}
-
-PaintUnits chain_units(const std::vector<const xmlNode*>& chain, const char* name,
-                       PaintUnits fallback) {
-    for (const xmlNode* n : chain) {
-        const std::optional<std::string> v = xml::attribute(n, name);
-        if (!v) continue;
-        const std::string_view t = trim(*v);
-        if (t == "userSpaceOnUse") return PaintUnits::kUserSpace;
-        if (t == "objectBoundingBox") return PaintUnits::kObjectBoundingBox;
-        // Invalid: look further up the chain, as gradients do.
-    }
-    return fallback;
-}
-
 // One <hatchpath>, in hatch content units.
 struct HatchPathSpec {
     double offset = 0.0;
@@ -81,13 +60,16 @@ bool vertical_segment(const Path& p, double& x) {
 
 class HatchBuilder {
   public:
-    HatchBuilder(PaintServerHost& host, const std::vector<const xmlNode*>& chain, const Rect& bbox)
-        : host_(host), chain_(chain), bbox_(bbox), context_(host.length_context()) {}
+    HatchBuilder(PaintServerHost& host, HrefChains& chains, const xmlNode* server, const Rect& bbox)
+        : host_(host),
+          chains_(chains),
+          server_(server),
+          bbox_(bbox),
+          context_(host.length_context()) {}
 
     HatchBuild build() {
-        const PaintUnits units = chain_units(chain_, "hatchUnits", PaintUnits::kObjectBoundingBox);
-        const PaintUnits content_units =
-            chain_units(chain_, "hatchContentUnits", PaintUnits::kUserSpace);
+        const PaintUnits units = chain_units("hatchUnits", PaintUnits::kObjectBoundingBox);
+        const PaintUnits content_units = chain_units("hatchContentUnits", PaintUnits::kUserSpace);
         bbox_units_ = units == PaintUnits::kObjectBoundingBox;
         bbox_content_ = content_units == PaintUnits::kObjectBoundingBox;
         if ((bbox_units_ || bbox_content_) && !usable_box(bbox_)) return {std::nullopt, true};
@@ -101,12 +83,12 @@ class HatchBuilder {
         // hatch cannot paint, so the fallback (as a pattern without width).
         if (!(pitch_ > 0.0) || !std::isfinite(pitch_)) return {std::nullopt, true};
         rotate_deg_ = 0.0;
-        if (const std::optional<std::string> r = chain_attr(chain_, "rotate")) {
+        if (const std::optional<std::string> r = chain_attr("rotate")) {
             const auto [numbers, whole] = parse_number_list(*r);
             if (numbers.size() == 1 && whole && std::isfinite(numbers[0])) {
                 rotate_deg_ = numbers[0];
             } else {
-                host_.warn(chain_.front(), "rotate", "invalid rotate '" + *r + "'; using 0");
+                host_.warn(server_, "rotate", "invalid rotate '" + *r + "'; using 0");
             }
         }
         transform_ = hatch_transform();
@@ -131,11 +113,11 @@ class HatchBuilder {
     // x, y, pitch: in objectBoundingBox units a number or a percentage is a fraction of
     // `box_side`; in user space a length.
     double coord(const char* name, LengthAxis axis, double box_side) {
-        const std::optional<std::string> v = chain_attr(chain_, name);
+        const std::optional<std::string> v = chain_attr(name);
         if (!v) return 0.0;
         const std::optional<Length> len = parse_length(*v);
         if (!len) {
-            host_.warn(chain_.front(), name, std::string("invalid ") + name + " '" + *v + "'");
+            host_.warn(server_, name, std::string("invalid ") + name + " '" + *v + "'");
             return 0.0;
         }
         if (bbox_units_) {
@@ -147,15 +129,33 @@ class HatchBuilder {
         return resolve_length(*len, axis, context_);
     }
 
+    // The value of `name` on the first element of the chain that has it.
+    std::optional<std::string> chain_attr(const char* name) {
+        const xmlNode* n = chains_.with_attribute(server_, name);
+        return n != nullptr ? xml::attribute(n, name) : std::nullopt;
+    }
+
+    // Invalid units are looked past, up the chain, as gradients do.
+    PaintUnits chain_units(const char* name, PaintUnits fallback) {
+        const xmlNode* n =
+            chains_.with_value(server_, name, {"userSpaceOnUse", "objectBoundingBox"});
+        if (n == nullptr) return fallback;
+        return trim(*xml::attribute(n, name)) == "userSpaceOnUse" ? PaintUnits::kUserSpace
+                                                                  : PaintUnits::kObjectBoundingBox;
+    }
+
     Transform hatch_transform() {
-        for (const xmlNode* n : chain_) {
-            // SVG 2 calls it transform; Inkscape (and earlier drafts) hatchTransform.
-            for (const char* name : {"transform", "hatchTransform"}) {
-                if (std::optional<Transform> t = host_.transform_attr(n, name)) {
-                    if (t->inverted()) return *t;
-                    host_.warn(n, name, std::string(name) + " is not invertible; ignored");
-                    return Transform();
-                }
+        // SVG 2 calls it transform; Inkscape (and earlier drafts) hatchTransform. The first
+        // element with either decides, transform first.
+        const xmlNode* n = chains_.first(server_, "hatch-transform", [](const xmlNode* e) {
+            return xml::attribute(e, "transform") || xml::attribute(e, "hatchTransform");
+        });
+        if (n == nullptr) return Transform();
+        for (const char* name : {"transform", "hatchTransform"}) {
+            if (std::optional<Transform> t = host_.transform_attr(n, name)) {
+                if (t->inverted()) return *t;
+                host_.warn(n, name, std::string(name) + " is not invertible; ignored");
+                return Transform();
             }
         }
         return Transform();
@@ -172,13 +172,7 @@ class HatchBuilder {
     }
 
     std::vector<HatchPathSpec> hatch_paths() {
-        const xmlNode* source = nullptr;
-        for (const xmlNode* n : chain_) {
-            for (const xmlNode* c = n->children; c != nullptr && source == nullptr; c = c->next) {
-                if (c->type == XML_ELEMENT_NODE && xml::name(c) == "hatchpath") source = n;
-            }
-            if (source != nullptr) break;
-        }
+        const xmlNode* source = chains_.with_child(server_, "hatchpath");
         std::vector<HatchPathSpec> out;
         if (source == nullptr) return out;
         for (const xmlNode* c = source->children; c != nullptr; c = c->next) {
@@ -317,7 +311,8 @@ class HatchBuilder {
     }
 
     PaintServerHost& host_;
-    const std::vector<const xmlNode*>& chain_;
+    HrefChains& chains_;
+    const xmlNode* server_;
     Rect bbox_;
     LengthContext context_;
     bool bbox_units_ = true;
@@ -329,10 +324,9 @@ class HatchBuilder {
 
 }  // namespace
 
-HatchBuild build_hatch(PaintServerHost& host, const std::vector<const xmlNode*>& chain,
+HatchBuild build_hatch(PaintServerHost& host, HrefChains& chains, const xmlNode* server,
                        const Rect& bbox) {
-    if (chain.empty()) return {};
-    return HatchBuilder(host, chain, bbox).build();
+    return HatchBuilder(host, chains, server, bbox).build();
 }
 
 }  // namespace vellum::detail

@@ -11,8 +11,8 @@
 #include <libxml/tree.h>
 
 #include <optional>
-#include <vector>
 
+#include "href_chain.h"
 #include "paint_server.h"
 
 namespace vellum::detail {
@@ -23,9 +23,9 @@ struct HatchBuild {
     bool use_fallback = false;
 };
 
-/// The paint of the hatch whose href chain is `chain` (the referenced <hatch> first, then the
-/// hatches it inherits from, cycles already cut) for an element whose fill-geometry bounding
-/// box in user space is `bbox`; units resolved. Attributes: x, y, pitch (default 0: nothing is
+/// The paint of the hatch `server`, with what it inherits through its href chain (`chains`,
+/// href_chain.h), for an element whose fill-geometry bounding box in user space is `bbox`;
+/// units resolved. Attributes: x, y, pitch (default 0: nothing is
 /// painted), rotate (degrees, default 0), hatchUnits (default objectBoundingBox: x and pitch
 /// are fractions of the box width, y of its height), hatchContentUnits (default
 /// userSpaceOnUse; objectBoundingBox scales the hatchpaths by the box size), transform (or
@@ -33,7 +33,7 @@ struct HatchBuild {
 /// has any: offset, d, and the stroke, stroke-width and stroke-opacity properties (cascaded,
 /// inherited from the hatch's ancestors). objectBoundingBox units on a box without area, or a
 /// pitch ≤ 0: the fallback.
-HatchBuild build_hatch(PaintServerHost& host, const std::vector<const xmlNode*>& chain,
+HatchBuild build_hatch(PaintServerHost& host, HrefChains& chains, const xmlNode* server,
                        const Rect& bbox);
 
 }  // namespace vellum::detail

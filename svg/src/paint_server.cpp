@@ -125,35 +125,8 @@ void PaintServers::drop_recursive_patterns(const xmlNode* root) {
     }
 }
 
-std::vector<const xmlNode*> PaintServers::href_chain(const xmlNode* start, bool patterns) {
-    std::vector<const xmlNode*> chain{start};
-    std::unordered_set<const xmlNode*> seen{start};
-    const xmlNode* cur = start;
-    while (true) {
-        const std::optional<std::string> h = href(cur);
-        if (!h) break;
-        const std::string_view ref = trim(*h);
-        if (ref.size() < 2 || ref.front() != '#') break;
-        const xmlNode* next = host_.element_by_id(ref.substr(1));
-        if (next == nullptr) break;  // unresolved: this element's own attributes only
-        if (seen.count(next)) {
-            host_.warn(cur, "href", "recursive href '" + std::string(ref) + "' ignored");
-            break;
-        }
-        // Gradients inherit from gradients of either kind, patterns from patterns (hatches from
-        // hatches); anything else ends the chain (resvg's xlink-href-not-to-gradient,
-        // stops-via-xlink-href-from-rect).
-        if (patterns ? name_of(next) != name_of(start) : !is_gradient(next)) break;
-        seen.insert(next);
-        chain.push_back(next);
-        cur = next;
-    }
-    return chain;
-}
-
-Transform PaintServers::server_transform(const std::vector<const xmlNode*>& chain,
-                                         const char* name) {
-    for (const xmlNode* n : chain) {
+Transform PaintServers::server_transform(const xmlNode* server, const char* name) {
+    if (const xmlNode* n = chains_.with_attribute(server, name)) {
         if (std::optional<Transform> t = host_.transform_attr(n, name)) {
             // A singular transform is ignored, as resvg's invalid-gradientTransform and
             // invalid-patternTransform references show (the paint renders untransformed).
@@ -165,7 +138,8 @@ Transform PaintServers::server_transform(const std::vector<const xmlNode*>& chai
     return Transform();
 }
 
-std::vector<ColorStop> PaintServers::stops_of(const xmlNode* g) {
+const std::vector<ColorStop>& PaintServers::stops_of(const xmlNode* g) {
+    if (const auto it = stops_.find(g); it != stops_.end()) return it->second;
     // stop-color and stop-opacity are not inherited; "inherit" takes the parent's value.
     const std::function<std::optional<std::string>(const xmlNode*, const char*)> specified =
         [&](const xmlNode* n, const char* name) -> std::optional<std::string> {
@@ -203,55 +177,38 @@ std::vector<ColorStop> PaintServers::stops_of(const xmlNode* g) {
         s.color = color;
         stops.push_back(s);
     }
-    return stops;
+    return stops_.emplace(g, std::move(stops)).first->second;
 }
 
 PaintServers::Resolved PaintServers::gradient(const xmlNode* server, const Rect& bbox) {
-    const std::vector<const xmlNode*> chain = href_chain(server, false);
     // The first element of the chain that has the attribute; `only`: of that element kind
     // (x1… belong to linearGradient, cx… to radialGradient; the rest to both).
     const auto find = [&](const char* name,
                           std::string_view only = {}) -> std::optional<std::string> {
-        for (const xmlNode* n : chain) {
-            if (!only.empty() && name_of(n) != only) continue;
-            if (std::optional<std::string> v = attr(n, name)) return v;
-        }
-        return std::nullopt;
+        const xmlNode* n = chains_.with_attribute(server, name, only);
+        return n != nullptr ? attr(n, name) : std::nullopt;
     };
     GradientCommon common;
     // Chrome/Skia, Firefox, resvg and librsvg all interpolate SVG stops in straight colour
     // (SVG 1.1 §13.2 does not say premultiplied), and resvg's tests expect it.
     common.interpolation = ColorInterpolation::kStraight;
     common.units = PaintUnits::kObjectBoundingBox;
-    for (const xmlNode* n : chain) {
-        const std::optional<std::string> v = attr(n, "gradientUnits");
-        if (!v) continue;
-        const std::string_view t = trim(*v);
-        if (t == "userSpaceOnUse") common.units = PaintUnits::kUserSpace;
-        if (t != "userSpaceOnUse" && t != "objectBoundingBox") continue;  // invalid: look on
-        break;
-    }
-    for (const xmlNode* n : chain) {
-        const std::optional<std::string> v = attr(n, "spreadMethod");
-        if (!v) continue;
-        const std::string_view t = trim(*v);
-        if (t == "reflect") {
-            common.spread = Spread::kReflect;
-        } else if (t == "repeat") {
-            common.spread = Spread::kRepeat;
-        } else if (t != "pad") {
-            continue;
-        }
-        break;
-    }
-    common.transform = server_transform(chain, "gradientTransform");
-    for (const xmlNode* n : chain) {
-        std::vector<ColorStop> stops = stops_of(n);
-        if (!stops.empty()) {
-            common.stops = std::move(stops);
-            break;
+    // An invalid gradientUnits or spreadMethod is looked past, up the chain.
+    if (const xmlNode* n =
+            chains_.with_value(server, "gradientUnits", {"userSpaceOnUse", "objectBoundingBox"})) {
+        if (trim(*attr(n, "gradientUnits")) == "userSpaceOnUse") {
+            common.units = PaintUnits::kUserSpace;
         }
     }
+    if (const xmlNode* n =
+            chains_.with_value(server, "spreadMethod", {"pad", "reflect", "repeat"})) {
+        const std::string_view t = trim(*attr(n, "spreadMethod"));
+        if (t == "reflect") common.spread = Spread::kReflect;
+        if (t == "repeat") common.spread = Spread::kRepeat;
+    }
+    common.transform = server_transform(server, "gradientTransform");
+    // The first element with <stop> children has the stops (stops_of makes one per child).
+    if (const xmlNode* n = chains_.with_child(server, "stop")) common.stops = stops_of(n);
     if (common.stops.empty()) return {std::nullopt, true};
     if (common.units == PaintUnits::kObjectBoundingBox && !usable_box(bbox)) {
         return {std::nullopt, true};
@@ -314,22 +271,15 @@ PaintServers::Resolved PaintServers::gradient(const xmlNode* server, const Rect&
 }
 
 PaintServers::Resolved PaintServers::pattern(const xmlNode* server, const Rect& bbox) {
-    const std::vector<const xmlNode*> chain = href_chain(server, true);
     const auto find_node = [&](const char* name) -> const xmlNode* {
-        for (const xmlNode* n : chain) {
-            if (attr(n, name)) return n;
-        }
-        return nullptr;
+        return chains_.with_attribute(server, name);
     };
     const auto units = [&](const char* name, PaintUnits fallback) {
-        for (const xmlNode* n : chain) {
-            const std::optional<std::string> v = attr(n, name);
-            if (!v) continue;
-            const std::string_view t = trim(*v);
-            if (t == "userSpaceOnUse") return PaintUnits::kUserSpace;
-            if (t == "objectBoundingBox") return PaintUnits::kObjectBoundingBox;
-        }
-        return fallback;
+        const xmlNode* n =
+            chains_.with_value(server, name, {"userSpaceOnUse", "objectBoundingBox"});
+        if (n == nullptr) return fallback;
+        return trim(*attr(n, name)) == "userSpaceOnUse" ? PaintUnits::kUserSpace
+                                                        : PaintUnits::kObjectBoundingBox;
     };
     const PaintUnits tile_units = units("patternUnits", PaintUnits::kObjectBoundingBox);
     const PaintUnits content_units = units("patternContentUnits", PaintUnits::kUserSpace);
@@ -376,13 +326,7 @@ PaintServers::Resolved PaintServers::pattern(const xmlNode* server, const Rect& 
         content = content * Transform::scale(bbox.width(), bbox.height());
     }
 
-    const xmlNode* source = nullptr;
-    for (const xmlNode* n : chain) {
-        for (const xmlNode* c = n->children; c != nullptr && source == nullptr; c = c->next) {
-            if (c->type == XML_ELEMENT_NODE) source = n;
-        }
-        if (source != nullptr) break;
-    }
+    const xmlNode* source = chains_.with_child(server, "");
     if (source == nullptr) return {std::nullopt, false};  // no children: transparent
     if (std::find(stack_.begin(), stack_.end(), server) != stack_.end()) {
         host_.warn(server, "", "recursive pattern reference; painted none");
@@ -410,14 +354,15 @@ PaintServers::Resolved PaintServers::pattern(const xmlNode* server, const Rect& 
     p.content = std::move(group);
     p.tile = Rect::from_xywh(static_cast<float>(x), static_cast<float>(y), static_cast<float>(w),
                              static_cast<float>(h));
-    p.transform = server_transform(chain, "patternTransform");
+    p.transform = server_transform(server, "patternTransform");
     return {resolve_paint_units(Paint{std::move(p)}, bbox), false};
 }
 
 std::optional<Paint> PaintServers::resolve(const xmlNode* server, const Rect& bbox,
                                            const std::optional<Paint>& fallback) {
+    chains_.warn_cycle(server);
     if (name_of(server) == "hatch") {  // hatch.h
-        const HatchBuild h = build_hatch(host_, href_chain(server, true), bbox);
+        const HatchBuild h = build_hatch(host_, chains_, server, bbox);
         return h.use_fallback ? fallback : h.paint;
     }
     const Resolved r =

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "href_chain.h"
 #include "style.h"
 #include "vellum/scene/scene.h"
 
@@ -66,7 +67,7 @@ class PaintServerHost {
 /// The paint servers of one document.
 class PaintServers {
   public:
-    explicit PaintServers(PaintServerHost& host) : host_(host) {}
+    explicit PaintServers(PaintServerHost& host) : host_(host), chains_(host) {}
 
     /// True for linearGradient, radialGradient, pattern and hatch elements.
     static bool is_paint_server(const xmlNode* n);
@@ -76,6 +77,10 @@ class PaintServers {
     /// references the pattern itself, or that references an element which has a descendant
     /// referencing the pattern, has that descendant's reference dropped (painted none).
     void drop_recursive_patterns(const xmlNode* root);
+
+    /// The pre-pass bounding href chains (href_chain.h): the first paint server under `root`
+    /// whose chain is longer than kMaxHrefChain, or null.
+    const xmlNode* overlong_href_chain(const xmlNode* root) { return chains_.check(root); }
 
     /// Whether the pre-pass dropped `n`'s `property` ("fill" or "stroke").
     bool dropped(const xmlNode* n, std::string_view property) const {
@@ -98,12 +103,13 @@ class PaintServers {
     };
     Resolved gradient(const xmlNode* server, const Rect& bbox);
     Resolved pattern(const xmlNode* server, const Rect& bbox);
-    // `patterns`: the chain of elements named as `start` (patterns, hatches); else gradients.
-    std::vector<const xmlNode*> href_chain(const xmlNode* start, bool patterns);
-    std::vector<ColorStop> stops_of(const xmlNode* gradient);
-    Transform server_transform(const std::vector<const xmlNode*>& chain, const char* name);
+    // The stops of `gradient`'s own <stop> children, computed once per gradient.
+    const std::vector<ColorStop>& stops_of(const xmlNode* gradient);
+    Transform server_transform(const xmlNode* server, const char* name);
 
     PaintServerHost& host_;
+    HrefChains chains_;
+    std::map<const xmlNode*, std::vector<ColorStop>> stops_;
     std::set<std::pair<const xmlNode*, std::string>> dropped_;
     // Patterns whose content is being built, for cycles the pre-pass left (through `use`).
     std::vector<const xmlNode*> stack_;

@@ -27,7 +27,9 @@
 #include <utility>
 
 #include "css.h"
+#include "css_match.h"
 #include "image.h"
+#include "markup_scan.h"
 #include "masking.h"
 #include "number_parser.h"
 #include "paint_server.h"
@@ -62,9 +64,19 @@ constexpr std::size_t kMaxElements = 1'000'000;
 // The scene may hold at most this many elements after `use` expansion: exponential
 // "billion laughs" documents through `use` are refused before anything is built.
 constexpr std::size_t kMaxExpandedElements = 1'000'000;
-// Style rules beyond this many (over all <style> elements) are dropped with a diagnostic:
-// matching costs up to elements × rules.
+// Style rules beyond this many (over all <style> elements), or past this many declarations in
+// them, are dropped with a diagnostic (a selector list repeats its declarations in each rule).
 constexpr std::size_t kMaxCssRules = 10'000;
+constexpr std::size_t kMaxCssDeclarations = 200'000;
+// Matching the sheet against the document (css_match.h) may take this many steps (candidate
+// rules, key checks, compound tests, ancestor steps; about 10 ns each) before the document is
+// refused. An indexed sheet costs about one step per matching rule and element: a 100,000-
+// element map styled by a few hundred class rules takes about 10^6.
+constexpr std::size_t kMaxStyleSheetWork = 20'000'000;
+// Styling may read this many attributes and declarations over all element instances (each
+// `use` instance is styled anew; about 30 ns each). The largest real documents, a million
+// instances with a few properties each, read about 10^7.
+constexpr std::size_t kMaxStyleWork = 50'000'000;
 // Path data longer than this is not parsed (the path is skipped with a diagnostic). libxml2
 // refuses attribute values over 10,000,000 bytes on its own (while XML_PARSE_HUGE is off).
 constexpr std::size_t kMaxPathDataBytes = std::size_t{8} << 20;
@@ -126,29 +138,6 @@ bool is_svg_element(const xmlNode* n) {
 
 using xml::attribute;
 std::string_view element_name(const xmlNode* n) { return xml::name(n); }
-
-// An element as the CSS selector matcher sees it (css.h's Element concept).
-class XmlElement {
-  public:
-    explicit XmlElement(const xmlNode* n) : n_(n) {}
-    std::string_view name() const { return element_name(n_); }
-    std::optional<std::string> attribute(std::string_view name) const {
-        return vellum::attribute(n_, name);
-    }
-    std::optional<XmlElement> parent() const {
-        if (n_->parent == nullptr || n_->parent->type != XML_ELEMENT_NODE) return std::nullopt;
-        return XmlElement(n_->parent);
-    }
-    bool is_first_child() const {
-        for (const xmlNode* p = n_->prev; p != nullptr; p = p->prev) {
-            if (p->type == XML_ELEMENT_NODE) return false;
-        }
-        return true;
-    }
-
-  private:
-    const xmlNode* n_;
-};
 
 // Whether a language tag from `systemLanguage` matches the user's languages: equal, or the
 // user's language is a prefix followed by "-" (SVG 1.1 §5.8.5), case-insensitively.
@@ -281,8 +270,9 @@ std::optional<float> parse_opacity(std::string_view text) {
 
 class Builder {
   public:
-    Builder(std::string_view text, const SvgOptions& options, xmlDoc* doc)
-        : text_(text), options_(options), doc_(doc) {
+    Builder(std::string_view text, const SvgOptions& options, xmlDoc* doc,
+            std::vector<detail::StartTag> tags)
+        : text_(text), options_(options), doc_(doc), tags_(std::move(tags)) {
         // Line starts, for attribute columns.
         line_starts_.push_back(0);
         for (std::size_t i = 0; i < text.size(); ++i) {
@@ -297,8 +287,14 @@ class Builder {
         // An SVG image's document is built from as deep as its <image> element (image.h), so
         // build_element's nesting limit bounds the stack across documents too.
         depth_ = detail::image_base_depth();
-        index_rules();
+        if (!fatal_) match_style_sheet(xmlDocGetRootElement(doc));
         if (!fatal_) masking_.drop_recursive_links(xmlDocGetRootElement(doc));
+        if (!fatal_) {
+            if (const xmlNode* n = paint_servers_.overlong_href_chain(xmlDocGetRootElement(doc))) {
+                set_fatal(n, "an href chain of more than " + std::to_string(detail::kMaxHrefChain) +
+                                 " paint servers (limit)");
+            }
+        }
         if (!fatal_) paint_servers_.drop_recursive_patterns(xmlDocGetRootElement(doc));
     }
 
@@ -425,30 +421,27 @@ class Builder {
   private:
     // ------------------------------------------------------------------ positions
 
+    // The start tag of `n` (index_ids matched them), or null for an element that has none in
+    // the text (one from an entity's replacement text).
+    const detail::StartTag* tag_of(const xmlNode* n) const {
+        const auto it = tag_of_.find(n);
+        return it == tag_of_.end() ? nullptr : &tags_[it->second];
+    }
+
+    // The 1-based line and byte column of a text offset.
+    SourcePos offset_pos(std::size_t offset) const {
+        const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+        const auto line = static_cast<std::size_t>(it - line_starts_.begin());
+        return {static_cast<int>(line), static_cast<int>(offset - line_starts_[line - 1]) + 1};
+    }
+
+    // The position of n's start tag; an element from an entity's text takes that of the
+    // nearest element with one (the element holding the entity reference).
     SourcePos element_pos(const xmlNode* n) const {
-        const int line = static_cast<int>(xmlGetLineNo(n));
-        if (line <= 0) return {};
-        // Every scene node asks (node_of), and the search below reads whole lines: the answer
-        // depends on the line and the name alone, so it is kept per pair, and a minified
-        // document (one long line) is searched once per element name, not once per element.
-        const std::string_view name = element_name(n);
-        const std::pair<int, std::string_view> key{line, name};
-        if (const auto it = element_pos_cache_.find(key); it != element_pos_cache_.end()) {
-            return it->second;
+        for (const xmlNode* p = n; p != nullptr && p->type == XML_ELEMENT_NODE; p = p->parent) {
+            if (const detail::StartTag* tag = tag_of(p)) return offset_pos(tag->begin);
         }
-        // libxml2 records the line where the start tag was parsed; find "<name" near it.
-        const std::string needle = "<" + std::string(name);
-        SourcePos pos{line, 1};
-        for (int l = line; l >= 1 && l > line - 64; --l) {
-            const std::string_view s = line_text(l);
-            const std::size_t at = s.find(needle);
-            if (at != std::string_view::npos) {
-                pos = {l, static_cast<int>(at) + 1};
-                break;
-            }
-        }
-        element_pos_cache_.emplace(key, pos);
-        return pos;
+        return {};
     }
 
     // Node::source for a node made from element `n`: its start tag, or unknown in an SVG
@@ -463,35 +456,14 @@ class Builder {
         return Node{std::move(item), source_of(n)};
     }
 
-    // The position of attribute `name` of `n`: libxml2 gives only the node's line, so search
-    // that line and the lines above it (a start tag may span lines) for `name=`.
+    // The position of attribute `name` of `n` within its start tag (the element's position
+    // when the tag does not have it).
     SourcePos attribute_pos(const xmlNode* n, std::string_view name) const {
-        const SourcePos element = element_pos(n);
-        const int line = static_cast<int>(xmlGetLineNo(n));
-        if (line <= 0) return element;
-        for (int l = line; l >= std::max(1, element.line); --l) {
-            const std::string_view s = line_text(l);
-            std::size_t at = 0;
-            while ((at = s.find(name, at)) != std::string_view::npos) {
-                const bool starts_word = at == 0 || detail::is_svg_space(s[at - 1]) ||
-                                         s[at - 1] == '"' || s[at - 1] == '\'';
-                std::size_t after = at + name.size();
-                while (after < s.size() && detail::is_svg_space(s[after])) ++after;
-                if (starts_word && after < s.size() && s[after] == '=') {
-                    return {l, static_cast<int>(at) + 1};
-                }
-                at += name.size();
-            }
-        }
-        return {element.line, element.line == line ? element.column : 1};
-    }
-
-    std::string_view line_text(int line) const {
-        const auto i = static_cast<std::size_t>(line - 1);
-        if (i >= line_starts_.size()) return {};
-        const std::size_t begin = line_starts_[i];
-        const std::size_t end = i + 1 < line_starts_.size() ? line_starts_[i + 1] : text_.size();
-        return text_.substr(begin, end - begin);
+        const detail::StartTag* tag = tag_of(n);
+        if (tag == nullptr) return element_pos(n);
+        const std::optional<std::size_t> at =
+            detail::attribute_offset(text_.substr(tag->begin, tag->end - tag->begin), name);
+        return offset_pos(tag->begin + at.value_or(0));
     }
 
     std::string format_pos(SourcePos pos) const {
@@ -517,12 +489,31 @@ class Builder {
         for (; n != nullptr && !fatal_; n = n->next) {
             if (n->type != XML_ELEMENT_NODE) continue;
             ++element_count_;
+            match_tag(n);
             if (const std::optional<std::string> id = attribute(n, "id")) {
                 ids_.emplace(*id, n);  // The first element with an id wins.
             }
             if (is_svg_element(n) && element_name(n) == "style") read_style_sheet(n);
             index_ids(n->children, depth + 1);
         }
+    }
+
+    // Pairs element `n` (met in document order) with the next start tag of the pre-scan when
+    // that tag has n's name and ends on n's line (libxml2 records the line where the start tag
+    // ends). Elements from an entity's text are in the tree but not in the tags: they do not
+    // match, and the next element tries the same tag.
+    void match_tag(const xmlNode* n) {
+        if (next_tag_ >= tags_.size()) return;
+        const detail::StartTag& tag = tags_[next_tag_];
+        std::string_view name = tag.name;
+        if (const std::size_t colon = name.find(':'); colon != std::string_view::npos) {
+            name.remove_prefix(colon + 1);
+        }
+        if (name != element_name(n) ||
+            offset_pos(tag.end - 1).line != static_cast<int>(xmlGetLineNo(n))) {
+            return;
+        }
+        tag_of_.emplace(n, next_tag_++);
     }
 
     // A <style> element of type text/css (the default) adds its rules to the sheet.
@@ -534,70 +525,86 @@ class Builder {
         }
         std::unique_ptr<xmlChar, xml::CharFree> text(xmlNodeGetContent(n));
         if (!text) return;
-        std::vector<detail::CssRule> rules =
-            detail::parse_style_sheet(reinterpret_cast<const char*>(text.get()), css_rules_.size());
+        detail::StyleSheetLimits limits;
+        limits.max_rules = kMaxCssRules - css_rules_.size();
+        limits.max_declarations = kMaxCssDeclarations - css_declarations_;
+        bool truncated = false;
+        std::vector<detail::CssRule> rules = detail::parse_style_sheet(
+            reinterpret_cast<const char*>(text.get()), css_rules_.size(), limits, &truncated);
         for (detail::CssRule& r : rules) {
-            if (css_rules_.size() == kMaxCssRules) {
-                warn(n, "",
-                     "more than " + std::to_string(kMaxCssRules) +
-                         " style rules (limit); the rest are ignored");
-                break;
-            }
+            css_declarations_ += r.declarations.size();
             css_rules_.push_back(std::move(r));
+            css_rule_source_.push_back(n);
+        }
+        if (truncated) {
+            warn(n, "",
+                 "more than " + std::to_string(kMaxCssRules) + " style rules or " +
+                     std::to_string(kMaxCssDeclarations) +
+                     " declarations in them (limit); the rest are ignored");
         }
     }
 
-    // Buckets the rules by their rightmost compound's id, else a class, else the type, so
-    // an element tests only the rules that can match it.
-    void index_rules() {
-        for (std::size_t i = 0; i < css_rules_.size(); ++i) {
-            const detail::CompoundSelector& last = css_rules_[i].selector.compounds.back();
-            std::string key;
-            for (const detail::AttributeTest& t : last.tests) {
-                if (t.name == "id" && t.match == detail::AttributeMatch::kEquals) {
-                    key = "#" + t.value;
-                    break;
-                }
-            }
-            for (const detail::AttributeTest& t : last.tests) {
-                if (!key.empty()) break;
-                if (t.name == "class" && t.match == detail::AttributeMatch::kIncludes) {
-                    key = "." + t.value;
-                }
-            }
-            if (key.empty() && !last.type.empty()) key = "t:" + last.type;
-            if (key.empty()) {
-                universal_rules_.push_back(i);
-            } else {
-                rule_index_[key].push_back(i);
-            }
-        }
-    }
-
-    // The indices of the rules that may match n, in sheet order.
-    std::vector<std::size_t> candidate_rules(const xmlNode* n) const {
-        std::vector<std::size_t> out = universal_rules_;
-        auto add = [&](const std::string& key) {
-            const auto it = rule_index_.find(key);
-            if (it != rule_index_.end())
-                out.insert(out.end(), it->second.begin(), it->second.end());
+    // Matches the sheet against every element once (css_match.h), before building: `use`
+    // instances and resource content look their element's rules up (sheet_matches_).
+    void match_style_sheet(const xmlNode* root) {
+        if (css_rules_.empty() || root == nullptr) return;
+        const std::vector<std::string> tested = detail::css_tested_attributes(css_rules_);
+        const std::unordered_set<std::string_view> tested_set(tested.begin(), tested.end());
+        std::vector<detail::CssElement> elements;
+        std::vector<const xmlNode*> nodes;
+        // Document order with an explicit stack (entity content may nest past any bound).
+        struct Open {
+            const xmlNode* n;
+            std::size_t parent;
         };
-        add("t:" + std::string(element_name(n)));
-        if (const std::optional<std::string> id = attribute(n, "id")) add("#" + *id);
-        if (const std::optional<std::string> cls = attribute(n, "class")) {
-            std::string_view rest(*cls);
-            while (!rest.empty()) {
-                std::size_t b = 0;
-                while (b < rest.size() && detail::is_svg_space(rest[b])) ++b;
-                std::size_t e = b;
-                while (e < rest.size() && !detail::is_svg_space(rest[e])) ++e;
-                if (e > b) add("." + std::string(rest.substr(b, e - b)));
-                rest = rest.substr(e);
+        std::vector<Open> todo{{root, detail::CssElement::kNoParent}};
+        while (!todo.empty()) {
+            const Open open = todo.back();
+            todo.pop_back();
+            detail::CssElement e;
+            e.parent = open.parent;
+            e.name = element_name(open.n);
+            e.first_child = true;
+            for (const xmlNode* p = open.n->prev; p != nullptr && e.first_child; p = p->prev) {
+                if (p->type == XML_ELEMENT_NODE) e.first_child = false;
+            }
+            for (const xmlAttr* a = open.n->properties; a != nullptr; a = a->next) {
+                if (a->ns != nullptr) continue;
+                const std::string_view name = reinterpret_cast<const char*>(a->name);
+                if (tested_set.count(name) == 0) continue;
+                if (std::optional<std::string> v = attribute(open.n, name)) {
+                    e.attributes.emplace_back(std::string(name), std::move(*v));
+                }
+            }
+            const std::size_t index = elements.size();
+            elements.push_back(std::move(e));
+            nodes.push_back(open.n);
+            // Children pushed last to first, so they pop in document order.
+            const xmlNode* last = open.n->last;
+            for (const xmlNode* c = last; c != nullptr; c = c->prev) {
+                if (c->type == XML_ELEMENT_NODE) todo.push_back({c, index});
             }
         }
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-        return out;
+        const detail::CssDocumentMatch m =
+            detail::css_match_document(css_rules_, elements, kMaxStyleSheetWork);
+        if (m.over_budget_rule) {
+            set_fatal(css_rule_source_[*m.over_budget_rule],
+                      "matching the style sheet takes more than " +
+                          std::to_string(kMaxStyleSheetWork) + " steps (limit)");
+            return;
+        }
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            if (m.matched[i].empty()) continue;
+            std::vector<const detail::CssRule*>& rules = sheet_matches_[nodes[i]];
+            for (const std::size_t r : m.matched[i]) rules.push_back(&css_rules_[r]);
+        }
+    }
+
+    // The rules matching `n`, in the order their declarations apply.
+    const std::vector<const detail::CssRule*>& sheet_rules(const xmlNode* n) const {
+        static const std::vector<const detail::CssRule*> kNone;
+        const auto it = sheet_matches_.find(n);
+        return it == sheet_matches_.end() ? kNone : it->second;
     }
 
     void set_fatal(const xmlNode* n, const std::string& message) {
@@ -884,20 +891,19 @@ class Builder {
         style.overflow_visible = false;
         style.clip_path.clear();
         style.mask.clear();
-        std::vector<const detail::CssRule*> matched;
-        if (!css_rules_.empty()) {
-            const XmlElement e(n);
-            for (const std::size_t i : candidate_rules(n)) {
-                const detail::CssRule& r = css_rules_[i];
-                if (detail::selector_matches(r.selector, e)) matched.push_back(&r);
-            }
-            std::stable_sort(matched.begin(), matched.end(),
-                             [](const detail::CssRule* a, const detail::CssRule* b) {
-                                 if (a->selector.specificity != b->selector.specificity) {
-                                     return a->selector.specificity < b->selector.specificity;
-                                 }
-                                 return a->order < b->order;
-                             });
+        const std::vector<const detail::CssRule*>& matched = sheet_rules(n);
+        // Every instance (`use`, resource content) is styled anew, so the declarations read
+        // over all of them are bounded.
+        std::size_t work = 1;
+        for (const detail::CssRule* r : matched) work += r->declarations.size();
+        for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) ++work;
+        const std::vector<detail::Declaration>& decls = style_declarations(n);
+        work += decls.size();
+        style_work_ += work;
+        if (style_work_ > kMaxStyleWork) {
+            set_fatal(n, "styling the document's elements takes more than " +
+                             std::to_string(kMaxStyleWork) + " declarations (limit)");
+            return;
         }
         auto apply_sheet = [&](bool important) {
             for (const detail::CssRule* r : matched) {
@@ -907,22 +913,16 @@ class Builder {
                 }
             }
         };
-        std::optional<std::string> style_attr;
         for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
             if (a->ns != nullptr) continue;
             const std::string name = reinterpret_cast<const char*>(a->name);
-            if (name == "style") {
-                style_attr = attribute(n, "style");
-                continue;
-            }
+            if (name == "style") continue;
             // font-kerning is a CSS property with no presentation attribute (resvg's
             // text/font-kerning/as-property): only style declarations set it.
             if (!is_property(name) || name == "font-kerning") continue;
             std::unique_ptr<xmlChar, xml::CharFree> v(xmlNodeListGetString(n->doc, a->children, 1));
             apply(n, name, v ? reinterpret_cast<const char*>(v.get()) : "", parent, style);
         }
-        std::vector<detail::Declaration> decls;
-        if (style_attr) decls = detail::parse_declarations(*style_attr);
         for (int pass = 0; pass < 2; ++pass) {
             apply_sheet(pass == 1);
             for (const detail::Declaration& d : decls) {
@@ -930,6 +930,17 @@ class Builder {
                 apply(n, d.name, d.value, parent, style);
             }
         }
+    }
+
+    // The declarations of n's `style` attribute, parsed once per element.
+    const std::vector<detail::Declaration>& style_declarations(const xmlNode* n) const {
+        const auto it = style_declarations_.find(n);
+        if (it != style_declarations_.end()) return it->second;
+        std::vector<detail::Declaration> decls;
+        if (const std::optional<std::string> st = attribute(n, "style")) {
+            decls = detail::parse_declarations(*st);
+        }
+        return style_declarations_.emplace(n, std::move(decls)).first->second;
     }
 
     static bool is_property(std::string_view name) {
@@ -1612,8 +1623,11 @@ class Builder {
     const SvgOptions& options_;
     xmlDoc* doc_;
     std::vector<std::size_t> line_starts_;
-    // element_pos's answers by line and element name (the name points into doc_).
-    mutable std::map<std::pair<int, std::string_view>, SourcePos> element_pos_cache_;
+    // The pre-scan's start tags (markup_scan.h), which elements have which, and the next one
+    // to match.
+    std::vector<detail::StartTag> tags_;
+    std::unordered_map<const xmlNode*, std::size_t> tag_of_;
+    std::size_t next_tag_ = 0;
     // Set while building an SVG image's document (image.h's image_base_depth): its nodes get
     // no source (source_of).
     bool in_image_document_ = detail::image_base_depth() != 0;
@@ -1623,8 +1637,16 @@ class Builder {
     std::vector<Diagnostic> diagnostics_;
     LengthContext context_;
     std::vector<detail::CssRule> css_rules_;
-    std::unordered_map<std::string, std::vector<std::size_t>> rule_index_;
-    std::vector<std::size_t> universal_rules_;
+    // The <style> element each rule came from, and the rules matching each element (those
+    // with any), in cascade order (match_style_sheet).
+    std::vector<const xmlNode*> css_rule_source_;
+    std::size_t css_declarations_ = 0;
+    std::unordered_map<const xmlNode*, std::vector<const detail::CssRule*>> sheet_matches_;
+    // Parsed `style` attributes by element, and the declarations and attributes compute_style
+    // has read so far (bounded by kMaxStyleWork).
+    mutable std::unordered_map<const xmlNode*, std::vector<detail::Declaration>>
+        style_declarations_;
+    std::size_t style_work_ = 0;
     std::unordered_map<const xmlNode*, UseInfo> use_info_;
     std::optional<std::string> fatal_;  // A limit error: the document is refused.
     std::size_t element_count_ = 0;
@@ -1674,10 +1696,8 @@ class Builder {
     // A property as written on `n`: the presentation attribute, then its `style` declaration.
     std::optional<std::string> declared(const xmlNode* n, std::string_view name) const {
         std::optional<std::string> value = attribute(n, name);
-        if (const std::optional<std::string> st = attribute(n, "style")) {
-            for (const detail::Declaration& d : detail::parse_declarations(*st)) {
-                if (d.name == name) value = d.value;
-            }
+        for (const detail::Declaration& d : style_declarations(n)) {
+            if (d.name == name) value = d.value;
         }
         return value;
     }
@@ -1733,30 +1753,13 @@ class Builder {
     std::optional<std::string> cascaded(const xmlNode* n, std::string_view name) const {
         std::optional<std::string> normal = attribute(n, name);
         std::optional<std::string> important;
-        if (!css_rules_.empty()) {
-            const XmlElement e(n);
-            std::vector<const detail::CssRule*> matched;
-            for (const std::size_t i : candidate_rules(n)) {
-                if (detail::selector_matches(css_rules_[i].selector, e)) {
-                    matched.push_back(&css_rules_[i]);
-                }
-            }
-            std::stable_sort(matched.begin(), matched.end(), [](const auto* a, const auto* b) {
-                if (a->selector.specificity != b->selector.specificity) {
-                    return a->selector.specificity < b->selector.specificity;
-                }
-                return a->order < b->order;
-            });
-            for (const detail::CssRule* r : matched) {
-                for (const detail::Declaration& d : r->declarations) {
-                    if (d.name == name) (d.important ? important : normal) = d.value;
-                }
-            }
-        }
-        if (const std::optional<std::string> st = attribute(n, "style")) {
-            for (const detail::Declaration& d : detail::parse_declarations(*st)) {
+        for (const detail::CssRule* r : sheet_rules(n)) {
+            for (const detail::Declaration& d : r->declarations) {
                 if (d.name == name) (d.important ? important : normal) = d.value;
             }
+        }
+        for (const detail::Declaration& d : style_declarations(n)) {
+            if (d.name == name) (d.important ? important : normal) = d.value;
         }
         return important ? important : normal;
     }
@@ -1817,6 +1820,25 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) 
     if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         return make_error(ErrorCode::kLimit, options.filename + ":1:1: document too large");
     }
+    // The markup pre-scan bounds what libxml2 would spend super-linear time on (attributes
+    // and namespaces per element, DTD defaults), before it reads a byte, and gives the start
+    // tags' offsets for positions. libxml2 reads only as far as the markup is well-formed.
+    detail::MarkupScan scan = detail::scan_markup(text);
+    if (scan.refusal) {
+        std::size_t line = 1;
+        std::size_t line_start = 0;
+        for (std::size_t i = 0; i < scan.refusal->offset; ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                line_start = i + 1;
+            }
+        }
+        return make_error(ErrorCode::kLimit,
+                          options.filename + ":" + std::to_string(line) + ":" +
+                              std::to_string(scan.refusal->offset - line_start + 1) + ": " +
+                              scan.refusal->message);
+    }
+    const std::string_view parsed = text.substr(0, scan.parse_bytes);
     std::unique_ptr<xmlParserCtxt, ParserCtxtFree> ctxt(xmlNewParserCtxt());
     if (!ctxt) return make_error(ErrorCode::kLimit, options.filename + ":1:1: out of memory");
     XmlErrorCapture capture;
@@ -1832,18 +1854,20 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) 
     // XML_PARSE_HUGE stays off so libxml2's entity-amplification limits apply. BIG_LINES keeps
     // element line numbers past 65535 (diagnostic positions).
     std::unique_ptr<xmlDoc, XmlDocFree> doc(xmlCtxtReadMemory(
-        ctxt.get(), text.data(), static_cast<int>(text.size()), options.filename.c_str(), nullptr,
-        XML_PARSE_NONET | XML_PARSE_NOENT | XML_PARSE_BIG_LINES));
+        ctxt.get(), parsed.data(), static_cast<int>(parsed.size()), options.filename.c_str(),
+        nullptr, XML_PARSE_NONET | XML_PARSE_NOENT | XML_PARSE_BIG_LINES));
     const bool well_formed = ctxt->wellFormed != 0;
     xmlSetExternalEntityLoader(previous_loader);
     xmlSetStructuredErrorFunc(previous_error_context, previous_error_handler);
-    if (!doc || !well_formed || capture.has_error) {
+    // A prefix that libxml2 found well-formed cannot be the document (the scan stopped at
+    // markup that is not): still an error.
+    if (!doc || !well_formed || capture.has_error || parsed.size() != text.size()) {
         if (!capture.has_error) capture.message = "malformed XML";
         return make_error(ErrorCode::kParse,
                           options.filename + ":" + std::to_string(std::max(capture.line, 1)) + ":" +
                               std::to_string(std::max(capture.column, 1)) + ": " + capture.message);
     }
-    return Builder(text, options, doc.get()).build();
+    return Builder(text, options, doc.get(), std::move(scan.tags)).build();
 }
 
 Result<SvgDocument> load_svg(const std::string& path, SvgOptions options) {

@@ -117,24 +117,6 @@ std::u32string decode_utf8(std::string_view s) {
     return out;
 }
 
-void append_utf8(std::string& out, char32_t c) {
-    if (c < 0x80) {
-        out.push_back(static_cast<char>(c));
-    } else if (c < 0x800) {
-        out.push_back(static_cast<char>(0xC0 | (c >> 6)));
-        out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
-    } else if (c < 0x10000) {
-        out.push_back(static_cast<char>(0xE0 | (c >> 12)));
-        out.push_back(static_cast<char>(0x80 | ((c >> 6) & 0x3F)));
-        out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
-    } else {
-        out.push_back(static_cast<char>(0xF0 | (c >> 18)));
-        out.push_back(static_cast<char>(0x80 | ((c >> 12) & 0x3F)));
-        out.push_back(static_cast<char>(0x80 | ((c >> 6) & 0x3F)));
-        out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
-    }
-}
-
 // One addressable character (SVG 2 §11.5.1) with the positioning given to it.
 struct CharInfo {
     char32_t c = 0;
@@ -433,7 +415,7 @@ std::vector<LaidOutText> layout_text_element(const xmlNode* n, std::size_t style
         std::vector<std::size_t> byte_to_char;  // For each byte of utf8: its character index.
         for (std::size_t k = i; k < end; ++k) {
             const std::size_t before = utf8.size();
-            append_utf8(utf8, chars[k].c);
+            xml::append_utf8(utf8, chars[k].c);
             byte_to_char.insert(byte_to_char.end(), utf8.size() - before, k);
         }
         text::ShapeOptions options;

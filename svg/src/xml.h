@@ -23,6 +23,10 @@ std::string_view name(const xmlNode* n);
 /// the element has none.
 std::optional<std::string> attribute(const xmlNode* n, std::string_view name);
 
+/// Appends code point `c` (at most U+10FFFF) to `out` in UTF-8, the encoding libxml2 keeps
+/// text in.
+void append_utf8(std::string& out, char32_t c);
+
 /// The link target of `use`, paint servers, images: SVG 2's plain href wins over xlink:href
 /// (resvg's href-precedence-over-xlink). nullopt when neither is present.
 std::optional<std::string> href(const xmlNode* n);
