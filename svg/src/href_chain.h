@@ -65,6 +65,10 @@ class HrefChains {
     /// kMaxHrefChain + 1 long).
     std::vector<const xmlNode*> chain(const xmlNode* start);
 
+    /// How many elements the walks of first() have visited so far (each (element, question)
+    /// pair at most once).
+    std::size_t walked() const { return first_.size(); }
+
   private:
     struct Info {
         std::size_t length = 0;

@@ -74,9 +74,14 @@ constexpr std::size_t kMaxCssDeclarations = 200'000;
 // element map styled by a few hundred class rules takes about 10^6.
 constexpr std::size_t kMaxStyleSheetWork = 20'000'000;
 // Styling may read this many attributes and declarations over all element instances (each
-// `use` instance is styled anew; about 30 ns each). The largest real documents, a million
-// instances with a few properties each, read about 10^7.
+// `use` instance is styled anew; about 30 ns each, and each byte of a value past 64 counts
+// as one). The largest real documents, a million instances with a few properties each, read
+// about 10^7.
 constexpr std::size_t kMaxStyleWork = 50'000'000;
+// Diagnostics kept per document, and the bytes of each (a count of the rest is the last).
+// Real documents warn a few hundred times at most.
+constexpr std::size_t kMaxDiagnostics = 10'000;
+constexpr std::size_t kMaxDiagnosticBytes = 512;
 // Path data longer than this is not parsed (the path is skipped with a diagnostic). libxml2
 // refuses attribute values over 10,000,000 bytes on its own (while XML_PARSE_HUGE is off).
 constexpr std::size_t kMaxPathDataBytes = std::size_t{8} << 20;
@@ -414,6 +419,11 @@ class Builder {
         }
         out.scene.width = static_cast<float>(*width);
         out.scene.height = static_cast<float>(*height);
+        if (unlisted_diagnostics_ > 0) {
+            diagnostics_.push_back(Diagnostic{
+                {},
+                std::to_string(unlisted_diagnostics_) + " more diagnostics not listed (limit)"});
+        }
         out.diagnostics = std::move(diagnostics_);
         return out;
     }
@@ -471,7 +481,19 @@ class Builder {
                std::to_string(pos.column);
     }
 
+    // A diagnostic at n (attribute `attr`, or the element). Each `use` instance of an element
+    // warns again, so what is kept is bounded: kMaxDiagnostics of them, each cut to
+    // kMaxDiagnosticBytes (messages quote the values, which may be megabytes long).
     void warn(const xmlNode* n, std::string_view attr, std::string message) {
+        if (diagnostics_.size() >= kMaxDiagnostics) {
+            ++unlisted_diagnostics_;
+            return;
+        }
+        if (message.size() > kMaxDiagnosticBytes) {
+            std::size_t cut = kMaxDiagnosticBytes;
+            while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) --cut;
+            message = message.substr(0, cut) + "...";  // not resize: that keeps the capacity
+        }
         diagnostics_.push_back(
             Diagnostic{attr.empty() ? element_pos(n) : attribute_pos(n, attr), std::move(message)});
     }
@@ -709,6 +731,9 @@ class Builder {
     // attribute) stays, as CSS drops invalid declarations.
     void apply(const xmlNode* n, const std::string& name, std::string_view raw,
                const ComputedStyle& parent, ComputedStyle& style) {
+        // Values are copied, parsed and quoted in warnings per instance (about 25 ns a byte):
+        // each byte past a real value's length counts as a declaration against kMaxStyleWork.
+        style_work_ += raw.size() - std::min<std::size_t>(raw.size(), 64);
         const std::string_view value = trim(raw);
         const bool inherit = value == "inherit";
         auto invalid = [&] {
@@ -1635,6 +1660,7 @@ class Builder {
     // Each <path> element's parsed data (nullopt: nothing drew), by element (build_shape).
     std::unordered_map<const xmlNode*, std::optional<Path>> parsed_paths_;
     std::vector<Diagnostic> diagnostics_;
+    std::size_t unlisted_diagnostics_ = 0;
     LengthContext context_;
     std::vector<detail::CssRule> css_rules_;
     // The <style> element each rule came from, and the rules matching each element (those

@@ -1,5 +1,7 @@
 vellum_test(svg_tests
     SOURCES
+        css_match_test.cpp
+        markup_scan_test.cpp
         path_data_test.cpp
         structure_test.cpp
         svg_test.cpp
@@ -18,6 +20,7 @@ vellum_test(svg_masking_tests
 # Paint servers: gradients, patterns, href chains, fallbacks (issue #4).
 vellum_test(svg_paint_tests
     SOURCES
+        href_chain_test.cpp
         paint_server_test.cpp
     # paint_server.h names libxml2's node type.
     DEPS vellum::svg_internal vellum::cairo_ref vellum::image PkgConfig::LIBXML2
