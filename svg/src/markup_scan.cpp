@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -177,8 +176,12 @@ class Scanner {
     bool scan_content(std::string_view s, const Origin& origin) {
         std::size_t i = 0;
         while (true) {
-            i = s.find('<', i);
+            i = s.find_first_of(origin.document ? "<&" : "<", i);
             if (i == std::string_view::npos) return true;
+            if (s[i] == '&') {
+                if (!text_reference(s, i, origin)) return false;
+                continue;
+            }
             if (const std::size_t n = opaque_length(s, i, true); n != 0) {
                 if (n == std::string_view::npos) return bad(origin, s.size());
                 i += n;
@@ -201,6 +204,49 @@ class Scanner {
                 return false;
             }
         }
+    }
+
+    // A reference in the document's character data at s[i] == '&'; `i` moves past it.
+    bool text_reference(std::string_view s, std::size_t& i, const Origin& origin) {
+        const std::size_t name_end = skip_name(s, i + 1);
+        const std::string_view name = s.substr(i + 1, name_end - i - 1);
+        const std::size_t at = i;
+        i = name_end > i + 1 ? name_end : i + 1;  // character references: '#' is no name
+        if (name.empty() || name_end >= s.size() || s[name_end] != ';') return true;
+        text_references_ += weight(name, 0);
+        if (text_references_ > limits_.max_text_references) {
+            return refuse(origin, at,
+                          "more than " + std::to_string(limits_.max_text_references) +
+                              " entity references in text (limit)");
+        }
+        return true;
+    }
+
+    // The references one reference to entity `name` makes: itself, and those of its
+    // replacement text, recursively (libxml2 refuses nesting past 40); saturating past the
+    // limit. The five predefined entities are character references.
+    std::size_t weight(std::string_view name, int depth) {
+        static constexpr std::string_view kPredefined[] = {"lt", "gt", "amp", "apos", "quot"};
+        if (std::find(std::begin(kPredefined), std::end(kPredefined), name) !=
+            std::end(kPredefined)) {
+            return 0;
+        }
+        const std::size_t past = limits_.max_text_references + 1;
+        const auto text = general_texts_.find(name);
+        if (text == general_texts_.end()) return 1;
+        if (const auto known = weights_.find(name); known != weights_.end()) return known->second;
+        if (depth > 40) return past;
+        std::size_t w = 1;
+        const std::string_view t = text->second;
+        for (std::size_t i = t.find('&'); i != std::string_view::npos && w < past;
+             i = t.find('&', i + 1)) {
+            const std::size_t end = skip_name(t, i + 1);
+            if (end > i + 1 && end < t.size() && t[end] == ';') {
+                w = std::min(past, w + weight(t.substr(i + 1, end - i - 1), depth + 1));
+            }
+        }
+        weights_.emplace(std::string(name), w);
+        return w;
     }
 
     // A start or empty-element tag at s[i] == '<' (XML §3.1); `i` moves past it.
@@ -420,8 +466,11 @@ class Scanner {
                                     Parameter{replacement_text(literal), false, {}});
             return true;
         }
-        if (general_.emplace(name).second)
-            pending_entities_.emplace_back(replacement_text(literal), at);
+        const auto [it, added] = general_texts_.try_emplace(std::string(name));
+        if (added) {
+            it->second = replacement_text(literal);
+            pending_entities_.emplace_back(it->second, at);
+        }
         return true;
     }
 
@@ -464,9 +513,12 @@ class Scanner {
     // DTD default attributes by element name (as written, prefix included).
     std::map<std::string, std::size_t, std::less<>> defaults_;
     std::map<std::string, Parameter, std::less<>> parameters_;
-    // General entities declared so far, and their replacement texts (with the offset of their
-    // declaration), scanned once the whole DTD is known (its defaults apply to their tags).
-    std::set<std::string, std::less<>> general_;
+    // General entities' replacement texts by name (the first declaration wins), the same
+    // texts with the offset of their declaration, scanned once the whole DTD is known (its
+    // defaults apply to their tags), each entity's weight and the references counted so far.
+    std::map<std::string, std::string, std::less<>> general_texts_;
+    std::map<std::string, std::size_t, std::less<>> weights_;
+    std::size_t text_references_ = 0;
     std::vector<std::pair<std::string, std::size_t>> pending_entities_;
 };
 

@@ -40,6 +40,11 @@ struct MarkupLimits {
     /// tree, so the default bounds it to about 500 MB). A 64 MiB map of 500,000 paths with
     /// four attributes each stays under it. Default: 2,000,000.
     std::size_t max_attributes = 2'000'000;
+    /// References to declared entities in character data, each counted with the references
+    /// its replacement text makes in turn. libxml2 2.9 appends an entity's text to the text
+    /// before it by copying the whole text node, so a run of references is quadratic (400,000
+    /// take 1.5 s); real documents use a handful. Default: 100,000.
+    std::size_t max_text_references = 100'000;
 };
 
 /// A start tag of the document text: the offsets of its '<' and just past its '>'.

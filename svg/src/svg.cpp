@@ -74,10 +74,10 @@ constexpr std::size_t kMaxCssDeclarations = 200'000;
 // element map styled by a few hundred class rules takes about 10^6.
 constexpr std::size_t kMaxStyleSheetWork = 20'000'000;
 // Styling may read this many attributes and declarations over all element instances (each
-// `use` instance is styled anew; about 30 ns each, and each byte of a value past 64 counts
-// as one). The largest real documents, a million instances with a few properties each, read
-// about 10^7.
-constexpr std::size_t kMaxStyleWork = 50'000'000;
+// `use` instance is styled anew; about 0.1-0.5 µs each; an element's past 64 count 9 times,
+// and each byte of a value past 64 once). The largest real documents, a million instances
+// with a few properties each, read about 10^7.
+constexpr std::size_t kMaxStyleWork = 20'000'000;
 // Diagnostics kept per document, and the bytes of each (a count of the rest is the last).
 // Real documents warn a few hundred times at most.
 constexpr std::size_t kMaxDiagnostics = 10'000;
@@ -919,12 +919,14 @@ class Builder {
         const std::vector<const detail::CssRule*>& matched = sheet_rules(n);
         // Every instance (`use`, resource content) is styled anew, so the declarations read
         // over all of them are bounded.
-        std::size_t work = 1;
-        for (const detail::CssRule* r : matched) work += r->declarations.size();
-        for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) ++work;
+        std::size_t count = 1;
+        for (const detail::CssRule* r : matched) count += r->declarations.size();
+        for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) ++count;
         const std::vector<detail::Declaration>& decls = style_declarations(n);
-        work += decls.size();
-        style_work_ += work;
+        count += decls.size();
+        // Past a real element's 64, each costs more than its share: an attribute lengthens
+        // every attribute lookup of the instance (about 30), a declaration is parsed anew.
+        style_work_ += count + 8 * (count - std::min<std::size_t>(count, 64));
         if (style_work_ > kMaxStyleWork) {
             set_fatal(n, "styling the document's elements takes more than " +
                              std::to_string(kMaxStyleWork) + " declarations (limit)");

@@ -75,6 +75,20 @@ TEST(SvgMarkupScan, DtdDefaultsAndEntityTagsCount) {
     EXPECT_EQ(error_of(entity), "t.svg:2:1: an element with more than 1000 attributes (limit)");
 }
 
+TEST(SvgMarkupScan, EntityReferencesInTextCountWhatTheyExpandTo) {
+    MarkupLimits limits;
+    limits.max_text_references = 100;
+    // e2 makes 1 + 10 × (1 + 3) = 41 references a use: two uses pass, three do not.
+    const std::string dtd =
+        "<!DOCTYPE r [<!ENTITY e0 'x&amp;&#65;&e1;&e1;&e1;'><!ENTITY e1 'y'>"
+        "<!ENTITY e2 '&e0;&e0;&e0;&e0;&e0;&e0;&e0;&e0;&e0;&e0;'>]>";
+    EXPECT_FALSE(scan_markup(dtd + "<r>&e2;&e2;&amp;&#65;</r>", limits).refusal);
+    const MarkupScan three = scan_markup(dtd + "<r>&e2;&e2;<x a='&e2;'/>&e2;</r>", limits);
+    ASSERT_TRUE(three.refusal);
+    EXPECT_EQ(three.refusal->offset,
+              dtd.size() + 24);  // the third in text; the attribute's is free
+}
+
 TEST(SvgMarkupScan, NamespacesInScopeAndElementsAreBounded) {
     MarkupLimits limits;
     limits.max_namespaces_in_scope = 4;

@@ -412,8 +412,9 @@ TEST(SvgErrors, ExternalEntitiesAreNotLoaded) {
 }
 
 TEST(SvgErrors, BillionLaughsIsRefused) {
-    // Ten levels of ten-fold expansion would be 10^10 copies; libxml2's amplification limit
-    // (XML_PARSE_HUGE off) stops it.
+    // Ten levels of ten-fold expansion would be 10^10 copies; the markup pre-scan counts the
+    // references one use makes (markup_scan.h) and refuses it before libxml2 expands anything
+    // (libxml2's amplification limit, XML_PARSE_HUGE off, would stop it later).
     std::string text = "<!DOCTYPE svg [<!ENTITY l0 'lol'>";
     for (int i = 1; i <= 10; ++i) {
         text += "<!ENTITY l" + std::to_string(i) + " '";
@@ -423,7 +424,8 @@ TEST(SvgErrors, BillionLaughsIsRefused) {
     text += "]><svg xmlns='http://www.w3.org/2000/svg'><desc>&l10;</desc></svg>";
     Result<SvgDocument> r = parse_svg(text);
     ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().code, ErrorCode::kParse);
+    EXPECT_EQ(r.error().code, ErrorCode::kLimit);
+    EXPECT_NE(r.error().message.find("entity references in text (limit)"), std::string::npos);
 }
 
 TEST(SvgErrors, HugeDocumentIsRefused) {

@@ -146,6 +146,41 @@ def styled_stops(stops=1_000, rules=1_000, uses=2_000):
             f'<linearGradient id="g">{st}</linearGradient>\n{rects}</svg>\n')
 
 
+def long_invalid_value_uses(size=1_000_000, uses=2_000):
+    """One element with a megabyte-long invalid fill, instanced by `use` many times (each
+    instance parsed the value and quoted it in a warning)."""
+    return (f'{SVG} width="10" height="10"><defs><rect id="r" width="1" height="1" '
+            f'fill="{"x" * size}"/></defs>' + '<use xlink:href="#r"/>' * uses + "</svg>")
+
+
+def style_attribute_uses(decls=100_000, uses=10_000):
+    """A style attribute of many declarations, instanced many times."""
+    style = "fill:red;" * decls
+    return (f'{SVG} width="10" height="10"><defs><rect id="r" width="1" height="1" '
+            f'style="{style}"/></defs>' + '<use xlink:href="#r"/>' * uses + "</svg>")
+
+
+def attributes_uses(uses=100_000):
+    """An element at the attribute limit, instanced many times."""
+    attrs = " ".join(f'data-a{i}="{i}"' for i in range(990))
+    return (f'{SVG} width="10" height="10"><defs><rect id="r" width="1" height="1" {attrs}/>'
+            "</defs>" + '<use xlink:href="#r"/>' * uses + "</svg>")
+
+
+def selector_list_copies(selectors=10_000, decls=10_000):
+    """A selector list repeats its declarations in one rule per selector."""
+    sel = ",".join(f"#i{i}" for i in range(selectors))
+    return (f'{SVG} width="10" height="10"><style>{sel} {{{"fill:red;" * decls}}}</style>'
+            '<rect width="1" height="1"/></svg>')
+
+
+def text_references(n=1_000_000):
+    """Text and an attribute made of a million entity and character references."""
+    return (f'<!DOCTYPE svg [<!ENTITY e "x">]>\n{SVG} width="10" height="10">'
+            f'<desc>{"&e;&amp;&#65;" * n}</desc><rect width="1" height="1" id="{"&e;" * n}"/>'
+            "</svg>")
+
+
 def documents():
     """Every generated document: name → (text, what must come of it, error pattern)."""
     pos = r":\d+:\d+: "
@@ -176,6 +211,11 @@ def documents():
         "href-cycle-50k": (gradient_cycle(), "error", pos + ".*href"),
         "href-short-chains": (short_chains_many_uses(), "any", pos),
         "styled-stops": (styled_stops(), "any", pos),
+        "long-invalid-value-uses": (long_invalid_value_uses(), "any", pos),
+        "style-attribute-uses": (style_attribute_uses(), "any", pos),
+        "attributes-uses": (attributes_uses(), "any", pos),
+        "selector-list-copies": (selector_list_copies(), "any", pos),
+        "text-references": (text_references(), "any", pos),
     }
 
 
