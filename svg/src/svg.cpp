@@ -446,12 +446,14 @@ class Builder {
     }
 
     // The position of n's start tag; an element from an entity's text takes that of the
-    // nearest element with one (the element holding the entity reference).
+    // nearest element with one (the element holding the entity reference). Without tags (a
+    // UTF-16 document) the line libxml2 recorded.
     SourcePos element_pos(const xmlNode* n) const {
         for (const xmlNode* p = n; p != nullptr && p->type == XML_ELEMENT_NODE; p = p->parent) {
             if (const detail::StartTag* tag = tag_of(p)) return offset_pos(tag->begin);
         }
-        return {};
+        const long line = xmlGetLineNo(n);
+        return line > 0 ? SourcePos{static_cast<int>(line), 1} : SourcePos{};
     }
 
     // Node::source for a node made from element `n`: its start tag, or unknown in an SVG
