@@ -676,6 +676,12 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
     const auto join_encoder = [&] {
         if (encoder.joinable()) encoder.join();
     };
+    // RenderOptions::progress: the share of output pixels rendered, after each tile; 1 only
+    // once the file is complete. Below 1 until then, so the last call always means done.
+    const double total_px = static_cast<double>(w) * h;
+    const auto report = [&](double done_px) {
+        if (options.progress) options.progress(std::min(done_px / total_px, 0.999));
+    };
     for (int y0 = 0; y0 < h; y0 += rows) {
         const int bh = std::min(rows, h - y0);
         if (tile_w == w) {
@@ -691,6 +697,7 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
             encoding = std::move(*pixels);
             // The writer is used by one thread at a time: this one joins before touching it.
             encoder = std::thread([&] { encoded = writer.write_rows(encoding); });
+            report(static_cast<double>(y0 + bh) * w);
             continue;
         }
         Pixmap band(w, bh);
@@ -707,12 +714,15 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
                 const auto src = pixels->row(y);
                 std::copy(src.begin(), src.end(), band.row(y).begin() + x0);
             }
+            report(static_cast<double>(y0) * w + static_cast<double>(x0 + tw) * bh);
         }
         if (Status s = writer.write_rows(band); !s) return s;
     }
     join_encoder();
     if (!encoded) return encoded;
-    return writer.finish();
+    if (Status s = writer.finish(); !s) return s;
+    if (options.progress) options.progress(1.0);
+    return Ok{};
 }
 
 std::string GlRenderer::description() const { return impl_->description; }

@@ -134,8 +134,27 @@ struct FontDatabase::Impl {
     std::map<std::string, FontPtr> loaded;  // by cache_key(); null = failed to load
     std::unordered_map<char32_t, FontPtr> last_resort;
     std::array<std::string, 5> generic;
-    std::string default_family;  // empty = the sans-serif mapping
+    std::string default_family;         // empty = the sans-serif mapping
+    std::array<bool, 5> generic_set{};  // set_generic_family() calls win over fontconfig's
+    bool system_pending = false;        // system fonts asked for but not enumerated yet
     bool fontconfig_ok = false;
+
+    // fontconfig's set-up and listing cost milliseconds to tens of them (its config files and
+    // caches), so they wait for the first query: a document without text never pays them.
+    void ensure_system_fonts() {
+        if (!system_pending) return;
+        system_pending = false;
+        if (FcInit() != FcTrue) return;
+        fontconfig_ok = true;
+        add_system_fonts();
+        constexpr std::array<const char*, 5> kNames{"serif", "sans-serif", "cursive", "fantasy",
+                                                    "monospace"};
+        for (std::size_t i = 0; i < kNames.size(); ++i) {
+            if (generic_set[i]) continue;
+            std::string family = fc_family_for(kNames[i]);
+            if (!family.empty()) generic[i] = std::move(family);
+        }
+    }
 
     FaceInfo* find_face(const std::filesystem::path& path, int index) {
         for (FaceInfo& f : faces) {
@@ -226,16 +245,7 @@ FontDatabase::FontDatabase(FontDatabaseOptions options) : impl_(std::make_unique
     impl_->scan_library = detail::make_ft_library();
     impl_->generic = {"DejaVu Serif", "DejaVu Sans", "DejaVu Sans", "DejaVu Sans",
                       "DejaVu Sans Mono"};
-    if (!options.skip_system_fonts && FcInit() == FcTrue) {
-        impl_->fontconfig_ok = true;
-        impl_->add_system_fonts();
-        constexpr std::array<const char*, 5> kNames{"serif", "sans-serif", "cursive", "fantasy",
-                                                    "monospace"};
-        for (std::size_t i = 0; i < kNames.size(); ++i) {
-            std::string family = fc_family_for(kNames[i]);
-            if (!family.empty()) impl_->generic[i] = std::move(family);
-        }
-    }
+    impl_->system_pending = !options.skip_system_fonts;
 }
 
 FontDatabase::~FontDatabase() = default;
@@ -301,26 +311,36 @@ Result<int> FontDatabase::add_font_dir(const std::filesystem::path& dir) {
     return added;
 }
 
-std::span<const FaceInfo> FontDatabase::faces() const { return impl_->faces; }
+std::span<const FaceInfo> FontDatabase::faces() const {
+    impl_->ensure_system_fonts();
+    return impl_->faces;
+}
 
 void FontDatabase::set_default_family(std::string family) {
     impl_->default_family = std::move(family);
 }
-const std::string& FontDatabase::default_family() const { return impl_->effective_default(); }
+const std::string& FontDatabase::default_family() const {
+    impl_->ensure_system_fonts();
+    return impl_->effective_default();
+}
 
 void FontDatabase::set_generic_family(GenericFamily generic, std::string family) {
     impl_->generic[static_cast<std::size_t>(generic)] = std::move(family);
+    impl_->generic_set[static_cast<std::size_t>(generic)] = true;
 }
 const std::string& FontDatabase::generic_family(GenericFamily generic) const {
+    impl_->ensure_system_fonts();
     return impl_->generic[static_cast<std::size_t>(generic)];
 }
 
 FontPtr FontDatabase::load(std::size_t index) {
+    impl_->ensure_system_fonts();
     if (index >= impl_->faces.size()) return nullptr;
     return impl_->load_face(impl_->faces[index]);
 }
 
 std::vector<FontPtr> FontDatabase::fallback_chain(const FontQuery& query) {
+    impl_->ensure_system_fonts();
     std::vector<FontPtr> chain;
     const auto push = [&](FontPtr f) {
         if (!f) return;
@@ -352,6 +372,7 @@ FontPtr FontDatabase::font_for_char(const FontQuery& query, char32_t codepoint) 
 }
 
 FontPtr FontDatabase::last_resort_for_char(char32_t codepoint) {
+    impl_->ensure_system_fonts();
     auto it = impl_->last_resort.find(codepoint);
     if (it != impl_->last_resort.end()) return it->second;
     FontPtr found;

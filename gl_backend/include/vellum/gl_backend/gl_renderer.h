@@ -30,7 +30,8 @@ class GlRenderer final : public Renderer {
     /// outputs beyond the framebuffer limit or memory (a 40000 px poster) work in bounded
     /// memory: full-width row bands of at most 48 MiB, each rendered as tiles ≤ 8192 px wide.
     /// Each tile re-plans the scene (cost grows with the tile count). On error no partial file
-    /// is left behind.
+    /// is left behind. options.progress, when set, hears the share of pixels rendered after
+    /// each tile and 1 once the file is complete.
     Status render_to_png(const Scene& scene, const RenderOptions& options, const std::string& path);
 
     /// GL_RENDERER and GL_VERSION of the context, for reports.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "vellum/base/result.h"
 #include "vellum/fill/color.h"
@@ -68,6 +69,11 @@ struct RenderOptions {
     /// unscreened frame: GL as a GPU pass, Cairo on the CPU; bands and tiles screen in absolute
     /// device pixels. An invalid one makes render fail with kInvalid. Default: off.
     Halftone halftone;
+    /// Called as a long render advances, with the fraction done in [0, 1]: never decreasing,
+    /// and 1 last when the render succeeds. GlRenderer::render_to_png reports after each tile
+    /// it encodes; whole-frame renders (Renderer::render) do not call it. Called on the
+    /// rendering thread; it must be cheap (the CLI's progress bar). Default: empty (none).
+    std::function<void(double fraction)> progress;
 };
 
 /// A backend that turns a Scene into pixels. Implementations: the GL stencil renderer

@@ -51,7 +51,9 @@ struct FontDatabaseOptions {
 /// The set of faces text may use, plus CSS font matching (CSS Fonts 4 §5.2) and per-character
 /// fallback. Faces are scanned for their names and styles when added and loaded (FreeType +
 /// HarfBuzz) on first use; loaded fonts are cached and shared. Faces added with add_font_dir()
-/// come before system faces, in the order added, so they win ties.
+/// come before system faces, in the order added, so they win ties. System faces are listed
+/// through fontconfig on the first call that needs them (faces(), a match, a family name), not
+/// at construction, so a database nothing is asked of costs no fontconfig set-up.
 ///
 /// Not thread-safe (use it from one thread, or guard it); the Fonts it hands out are.
 class FontDatabase {
