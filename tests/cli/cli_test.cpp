@@ -1,14 +1,22 @@
 // The vellum executable against the DESIGN.md §6 contract: exit codes 0/1/2, the error
-// message format, no output on error, stdin/stdout, --width scaling, compare.
+// message format, no output on error, stdin/stdout, --width scaling, compare; batch mode
+// (issue #13): output names, a bad document amid good ones, --list, --jobs, bounded memory;
+// progress on stderr.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "vellum/image/png.h"
 
@@ -380,6 +388,341 @@ TEST_F(Cli, HalftoneFlags) {
         EXPECT_NE(r.err.find("halftone"), std::string::npos) << bad << ": " << r.err;
         EXPECT_FALSE(fs::exists(png)) << bad;
     }
+}
+
+// Small documents that take different paths through a renderer: a solid fill, a gradient, a
+// curved stroke, a group layer, a clip, a pattern; sizes differ so targets are remade.
+std::string batch_document(int i) {
+    const int size = 24 + 8 * (i % 5);
+    const std::string head = "<svg xmlns='http://www.w3.org/2000/svg' width='" +
+                             std::to_string(size) + "' height='" + std::to_string(size) + "'>";
+    switch (i % 6) {
+        case 0:
+            return head + "<rect x='3' y='3' width='15' height='12' fill='#36c'/></svg>";
+        case 1:
+            return head +
+                   "<linearGradient id='g'><stop offset='0' stop-color='red'/><stop offset='1' "
+                   "stop-color='blue'/></linearGradient><circle cx='12' cy='12' r='10' "
+                   "fill='url(#g)'/></svg>";
+        case 2:
+            return head +
+                   "<path d='M2 20 C 8 0, 16 30, 22 4' fill='none' stroke='green' "
+                   "stroke-width='3' stroke-linecap='round'/></svg>";
+        case 3:
+            return head +
+                   "<g opacity='0.5'><rect width='16' height='16' fill='red'/><rect x='8' y='8' "
+                   "width='16' height='16' fill='blue'/></g></svg>";
+        case 4:
+            return head +
+                   "<clipPath id='c'><circle cx='12' cy='12' r='9'/></clipPath><rect width='24' "
+                   "height='24' fill='purple' clip-path='url(#c)'/></svg>";
+        default:
+            return head +
+                   "<pattern id='p' width='6' height='6' patternUnits='userSpaceOnUse'><rect "
+                   "width='3' height='3' fill='orange'/></pattern><rect width='24' height='24' "
+                   "fill='url(#p)'/></svg>";
+    }
+}
+
+// A malformed document whose error is on line `line` (an unclosed start tag before it).
+std::string malformed_document(int line) {
+    std::string text = "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n";
+    for (int i = 2; i < line; ++i) text += "<g/>\n";
+    return text + "<rect width='5'\n<circle r='2'/>\n</svg>\n";
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+TEST_F(Cli, BatchWritesOnePngPerInputNamedAfterIt) {
+    std::vector<fs::path> inputs;
+    for (int i = 0; i < 6; ++i) {
+        // .svg, .svgz-named plain text (parsed by content) and upper case: the suffix goes.
+        const char* ext = i == 4 ? ".SVG" : ".svg";
+        inputs.push_back(dir_ / "in" / ("doc" + std::to_string(i) + ext));
+        write_text(inputs.back(), batch_document(i));
+    }
+    for (const char* backend : {"gl", "cairo"}) {
+        const fs::path out = dir_ / (std::string("out-") + backend);
+        std::string args = "render";
+        for (const fs::path& in : inputs) args += " " + quote(in.string());
+        const RunResult r = run(args + " -o " + quote(out.string() + "/") + " --backend " + backend);
+        ASSERT_EQ(r.exit_code, 0) << backend << ": " << r.err;
+        EXPECT_TRUE(r.err.empty()) << r.err;
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            const fs::path png = out / ("doc" + std::to_string(i) + ".png");
+            ASSERT_TRUE(fs::exists(png)) << png;
+            // The batch's GL context served the documents before: each output must still be
+            // exactly what a process of its own writes.
+            const fs::path alone = dir_ / "alone.png";
+            const RunResult one = run("render " + quote(inputs[i].string()) + " -o " +
+                                      quote(alone.string()) + " --backend " + backend);
+            ASSERT_EQ(one.exit_code, 0) << one.err;
+            EXPECT_EQ(read_file(png), read_file(alone)) << backend << " " << png;
+        }
+    }
+}
+
+TEST_F(Cli, BatchIntoAnExistingDirectoryWithoutTheSlash) {
+    const fs::path out = dir_ / "out";
+    fs::create_directories(out);
+    const RunResult r =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(out.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "solid-rect.png"));
+}
+
+TEST_F(Cli, BadDocumentInTheMiddleIsReportedAndTheBatchGoesOn) {
+    const fs::path good1 = dir_ / "in" / "first.svg";
+    const fs::path bad = dir_ / "in" / "broken.svg";
+    const fs::path good2 = dir_ / "in" / "last.svg";
+    write_text(good1, batch_document(0));
+    write_text(bad, malformed_document(4));
+    write_text(good2, batch_document(1));
+    const fs::path missing = dir_ / "in" / "absent.svg";
+    const fs::path out = dir_ / "out";
+    for (const char* backend : {"gl", "cairo"}) {
+        fs::remove_all(out);
+        const RunResult r = run("render " + quote(good1.string()) + " " + quote(bad.string()) +
+                                " " + quote(missing.string()) + " " + quote(good2.string()) +
+                                " -o " + quote(out.string() + "/") + " --backend " + backend);
+        EXPECT_EQ(r.exit_code, 1) << backend;
+        // "vellum: error: FILE:LINE:COL: what", the line of the unclosed tag's successor.
+        EXPECT_NE(r.err.find("vellum: error: " + bad.string() + ":5:"), std::string::npos)
+            << r.err;
+        EXPECT_NE(r.err.find("vellum: error: " + missing.string() + ": "), std::string::npos)
+            << r.err;
+        EXPECT_TRUE(fs::exists(out / "first.png")) << backend;
+        EXPECT_TRUE(fs::exists(out / "last.png")) << backend;
+        EXPECT_FALSE(fs::exists(out / "broken.png")) << backend;
+        EXPECT_FALSE(fs::exists(out / "absent.png")) << backend;
+    }
+}
+
+TEST_F(Cli, SameBasenamesNeverOverwriteEachOther) {
+    const fs::path a = dir_ / "a" / "icon.svg";
+    const fs::path b = dir_ / "b" / "icon.svg";
+    const fs::path c = dir_ / "c" / "icon.svgz";  // a .svgz of the same name collides too
+    write_text(a, batch_document(0));
+    write_text(b, batch_document(1));
+    write_text(c, batch_document(2));
+    const fs::path out = dir_ / "out";
+    const std::string inputs = quote(a.string()) + " " + quote(b.string()) + " " + quote(c.string());
+    const RunResult r = run("render " + inputs + " -o " + quote(out.string() + "/") +
+                            " --backend cairo");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // In input order: the first keeps the name, the others get -2 and -3, and each rename is
+    // said on stderr naming both inputs.
+    const RunResult first = run("render " + quote(a.string()) + " -o " +
+                                quote((dir_ / "a.png").string()) + " --backend cairo");
+    const RunResult third = run("render " + quote(c.string()) + " -o " +
+                                quote((dir_ / "c.png").string()) + " --backend cairo");
+    ASSERT_EQ(first.exit_code + third.exit_code, 0);
+    EXPECT_EQ(read_file(out / "icon.png"), read_file(dir_ / "a.png"));
+    EXPECT_TRUE(fs::exists(out / "icon-2.png"));
+    EXPECT_EQ(read_file(out / "icon-3.png"), read_file(dir_ / "c.png"));
+    EXPECT_NE(r.err.find("vellum: warning: " + a.string() + " and " + b.string()),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find((out / "icon-3.png").string()), std::string::npos) << r.err;
+    const RunResult quiet = run("render " + inputs + " -o " + quote(out.string() + "/") +
+                                " --backend cairo --quiet");
+    EXPECT_EQ(quiet.exit_code, 0);
+    EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+}
+
+TEST_F(Cli, ListFileAndListOnStdin) {
+    std::string list;
+    for (int i = 0; i < 3; ++i) {
+        const fs::path in = dir_ / "in" / ("l" + std::to_string(i) + ".svg");
+        write_text(in, batch_document(i));
+        list += in.string() + (i == 1 ? "\r\n\n" : "\n");  // CRLF and empty lines are fine
+    }
+    write_text(dir_ / "list.txt", list);
+    const RunResult from_file = run("render --list " + quote((dir_ / "list.txt").string()) +
+                                    " -o " + quote((dir_ / "out1").string() + "/"));
+    ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+    const RunResult from_stdin = run("render --list - -o " + quote((dir_ / "out2").string() + "/") +
+                                         " --backend cairo",
+                                     (dir_ / "list.txt").string());
+    ASSERT_EQ(from_stdin.exit_code, 0) << from_stdin.err;
+    for (int i = 0; i < 3; ++i) {
+        const std::string name = "l" + std::to_string(i) + ".png";
+        EXPECT_TRUE(fs::exists(dir_ / "out1" / name)) << name;
+        EXPECT_TRUE(fs::exists(dir_ / "out2" / name)) << name;
+    }
+    const RunResult no_list =
+        run("render --list " + quote((dir_ / "absent.txt").string()) + " -o " + quote(dir_.string()));
+    EXPECT_EQ(no_list.exit_code, 1);
+    EXPECT_EQ(no_list.err.rfind("vellum: error: ", 0), 0u) << no_list.err;
+}
+
+TEST_F(Cli, BatchUsageErrors) {
+    const std::string in = quote(fixture("solid-rect.svg"));
+    for (const std::string& args :
+         {"render " + in + " " + in + " -o " + quote((dir_ / "x.png").string()),
+          "render " + in + " - -o " + quote(dir_.string() + "/"),
+          "render " + in + " -o " + quote(dir_.string() + "/") + " --jobs 0",
+          "render " + in + " -o " + quote(dir_.string() + "/") + " --jobs 9999",
+          "render " + in + " -o x.png --quiet --verbose", std::string("render --list")}) {
+        const RunResult r = run(args);
+        EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+        EXPECT_EQ(r.err.rfind("vellum: error: ", 0), 0u) << args << ": " << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(Cli, JobsTwoWritesTheSameBytesAsJobsOne) {
+    std::string inputs;
+    for (int i = 0; i < 12; ++i) {
+        const fs::path in = dir_ / "in" / ("j" + std::to_string(i) + ".svg");
+        write_text(in, batch_document(i));
+        inputs += " " + quote(in.string());
+    }
+    for (const char* backend : {"gl", "cairo"}) {
+        const fs::path one = dir_ / (std::string(backend) + "-1");
+        const fs::path two = dir_ / (std::string(backend) + "-2");
+        const std::string common = std::string(" --backend ") + backend;
+        const RunResult r1 = run("render" + inputs + " -o " + quote(one.string() + "/") + common);
+        const RunResult r2 =
+            run("render" + inputs + " -o " + quote(two.string() + "/") + common + " --jobs 2");
+        ASSERT_EQ(r1.exit_code, 0) << r1.err;
+        ASSERT_EQ(r2.exit_code, 0) << r2.err;
+        for (int i = 0; i < 12; ++i) {
+            const std::string name = "j" + std::to_string(i) + ".png";
+            ASSERT_TRUE(fs::exists(one / name)) << name;
+            EXPECT_EQ(read_file(one / name), read_file(two / name)) << backend << " " << name;
+        }
+    }
+}
+
+TEST_F(Cli, ParallelJobsReportEachParseErrorAgainstItsOwnDocument) {
+    // libxml2's entity loader and error handler are set per parse (svg.cpp): documents parsed
+    // at once must not swap or lose their errors. Each malformed document has its error on a
+    // line of its own, so a message attached to the wrong file shows.
+    std::string inputs;
+    std::vector<std::pair<std::string, int>> expected;
+    for (int i = 0; i < 24; ++i) {
+        const fs::path in = dir_ / "in" / ("p" + std::to_string(i) + ".svg");
+        if (i % 2 == 0) {
+            write_text(in, batch_document(i));
+        } else {
+            write_text(in, malformed_document(3 + i));
+            expected.emplace_back(in.string(), 4 + i);
+        }
+        inputs += " " + quote(in.string());
+    }
+    for (int round = 0; round < 3; ++round) {
+        const fs::path out = dir_ / ("out" + std::to_string(round));
+        const RunResult r = run("render" + inputs + " -o " + quote(out.string() + "/") +
+                                " --jobs 4 --backend cairo");
+        EXPECT_EQ(r.exit_code, 1);
+        std::set<std::string> lines;
+        std::istringstream err(r.err);
+        for (std::string line; std::getline(err, line);) lines.insert(line);
+        EXPECT_EQ(lines.size(), expected.size()) << r.err;
+        for (const auto& [file, line] : expected) {
+            const std::string prefix = "vellum: error: " + file + ":" + std::to_string(line) + ":";
+            bool found = false;
+            for (const std::string& l : lines) found = found || l.rfind(prefix, 0) == 0;
+            EXPECT_TRUE(found) << prefix << "\n" << r.err;
+        }
+        for (int i = 0; i < 24; i += 2) {
+            EXPECT_TRUE(fs::exists(out / ("p" + std::to_string(i) + ".png"))) << i;
+        }
+    }
+}
+
+// Peak RSS in KiB of `vellum ARGS` run without a shell (wait4 reports that child alone).
+long peak_rss_kib(const std::vector<std::string>& args) {
+    std::vector<char*> argv;
+    std::string path = VELLUM_CLI_PATH;
+    argv.push_back(path.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, path.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) return -1;
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        return -1;
+    }
+    return usage.ru_maxrss;
+}
+
+TEST_F(Cli, BatchMemoryStaysFlatOverManyDocuments) {
+    // A soak: ten times the documents must not need more memory. Per-document state (the
+    // scene, the image cache, plan buffers) is freed or reused; what the GL context keeps
+    // (programs, targets, atlases) is bounded by the largest document, not by the count.
+    constexpr int kFew = 150;
+    constexpr int kMany = 1500;
+    std::string few_list;
+    std::string many_list;
+    for (int i = 0; i < kMany; ++i) {
+        const fs::path in = dir_ / "in" / ("s" + std::to_string(i) + ".svg");
+        write_text(in, batch_document(i));
+        (i < kFew ? few_list : many_list) += in.string() + "\n";
+    }
+    many_list = few_list + many_list;
+    write_text(dir_ / "few.txt", few_list);
+    write_text(dir_ / "many.txt", many_list);
+    for (const char* backend : {"gl", "cairo"}) {
+        const long few = peak_rss_kib({"render", "--list", (dir_ / "few.txt").string(), "-o",
+                                       (dir_ / "out-few").string() + "/", "--backend", backend});
+        const long many = peak_rss_kib({"render", "--list", (dir_ / "many.txt").string(), "-o",
+                                        (dir_ / "out-many").string() + "/", "--backend", backend});
+        ASSERT_GT(few, 0) << backend;
+        ASSERT_GT(many, 0) << backend;
+        // 8 MiB of slack for allocator noise: a leak of 6 KiB a document would exceed it.
+        EXPECT_LT(many - few, 8 * 1024) << backend << ": " << few << " KiB for " << kFew
+                                        << " documents, " << many << " KiB for " << kMany;
+        EXPECT_TRUE(fs::exists(dir_ / "out-many" / ("s" + std::to_string(kMany - 1) + ".png")));
+    }
+}
+
+TEST_F(Cli, ProgressLinesOnStderrWhenNotATerminal) {
+    // --progress-delay 0 shows progress at once; stderr is a file here, so plain lines, each
+    // percentage at least the one before, ending at 100 %.
+    const fs::path png = dir_ / "out.png";
+    const std::string base = "render " + quote(fixture("banner.svg")) + " -o " +
+                             quote(png.string()) + " --width 20000";
+    const RunResult r = run(base + " --progress-delay 0");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::regex line_re("vellum: .*banner\\.svg: ([0-9]+)% \\([0-9.]+ s\\)");
+    std::istringstream err(r.err);
+    int last = -1;
+    int count = 0;
+    for (std::string line; std::getline(err, line);) {
+        std::smatch m;
+        ASSERT_TRUE(std::regex_match(line, m, line_re)) << line;
+        const int percent = std::stoi(m[1]);
+        EXPECT_GT(percent, last) << r.err;
+        last = percent;
+        ++count;
+    }
+    EXPECT_GE(count, 2) << r.err;  // two 8192 px tiles and a part one: several tenths
+    EXPECT_EQ(last, 100) << r.err;
+    // The Cairo backend reports its start and end.
+    const RunResult c = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
+                            quote(png.string()) + " --backend cairo --progress-delay 0");
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    EXPECT_NE(c.err.find(": 100% ("), std::string::npos) << c.err;
+    // --quiet silences it; so does a render quicker than the default delay of a second.
+    const RunResult q = run(base + " --progress-delay 0 --quiet");
+    ASSERT_EQ(q.exit_code, 0);
+    EXPECT_TRUE(q.err.empty()) << q.err;
+    const RunResult quick = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
+                                quote(png.string()));
+    ASSERT_EQ(quick.exit_code, 0);
+    EXPECT_TRUE(quick.err.empty()) << quick.err;
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "gl_tolerance.h"
 #include "vellum/cairo_ref/cairo_renderer.h"
@@ -484,6 +486,58 @@ TEST(GlRenderToPng, TilesBeyondTheFramebufferLimit) {
     EXPECT_EQ(back->at(16387, 7), (Rgba8{0, 0, 255, 255}));
     EXPECT_NEAR(back->at(16380, 4).r, 128, 2);
     EXPECT_EQ(back->at(19999, 7), kWhite8);
+}
+
+TEST(GlRenderToPng, ProgressIsMonotoneAndEndsAtOne) {
+    // Both paths of render_to_png: tiles across the width (20000 px, past the framebuffer
+    // limit) and full-width bands encoded while the next renders (1200 rows: four bands).
+    GlRenderer* renderer = renderer_for(GlContextKind::kOsMesa);
+    ASSERT_NE(renderer, nullptr);
+    for (const auto& [w, h] : {std::pair{20000, 8}, std::pair{64, 1200}}) {
+        Canvas canvas(static_cast<float>(w), static_cast<float>(h));
+        canvas.fill(rect(1, 1, static_cast<float>(w) - 2, static_cast<float>(h) - 2),
+                    SolidPaint{kRed});
+        const Scene scene = canvas.finish();
+        RenderOptions o;
+        o.width_px = w;
+        o.height_px = h;
+        std::vector<double> seen;
+        o.progress = [&seen](double f) { seen.push_back(f); };
+        ASSERT_TRUE(renderer->render_to_png(scene, o, out_dir() + "/progress.png").ok());
+        ASSERT_GE(seen.size(), 3u) << w << "x" << h << ": one call per tile and the end";
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            EXPECT_GE(seen[i], 0.0);
+            EXPECT_LE(seen[i], 1.0);
+            if (i > 0) {
+                EXPECT_GE(seen[i], seen[i - 1]) << i;
+            }
+            // 1 means complete, so it comes only last.
+            if (i + 1 < seen.size()) {
+                EXPECT_LT(seen[i], 1.0) << i;
+            }
+        }
+        EXPECT_EQ(seen.back(), 1.0);
+        // A frame rendered whole (render) does not report.
+        seen.clear();
+        o.width_px = o.height_px = 16;
+        ASSERT_TRUE(renderer->render(scene, o).ok());
+        EXPECT_TRUE(seen.empty());
+    }
+}
+
+TEST(GlRenderToPng, FailedRenderNeverReportsDone) {
+    GlRenderer* renderer = renderer_for(GlContextKind::kOsMesa);
+    ASSERT_NE(renderer, nullptr);
+    Canvas canvas(64, 64);
+    canvas.fill(rect(1, 1, 60, 60), SolidPaint{kRed});
+    const Scene scene = canvas.finish();
+    RenderOptions o;
+    o.width_px = o.height_px = 64;
+    double last = -1.0;
+    o.progress = [&last](double f) { last = f; };
+    // A directory that does not exist: the writer fails, and progress must not claim 1.
+    EXPECT_FALSE(renderer->render_to_png(scene, o, out_dir() + "/no/such/dir/x.png").ok());
+    EXPECT_LT(last, 1.0);
 }
 
 TEST(GlRendererCreate, MissingEglDisplayIsAnErrorNotACrash) {

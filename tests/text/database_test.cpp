@@ -225,5 +225,22 @@ TEST(Database, SystemFontsThroughFontconfig) {
     EXPECT_FALSE(db.faces().front().system);
 }
 
+TEST(Database, SystemFontsListedLateStillComeAfterAddedOnesAndKeepSetMappings) {
+    // System faces are listed on first query, after these calls: the mapping set before must
+    // survive fontconfig's answers, and faces added before must stay first.
+    VELLUM_REQUIRE_DEJAVU();
+    FontDatabase db;
+    db.set_generic_family(GenericFamily::kMonospace, "No Such Family");
+    db.set_default_family("DejaVu Serif");
+    ASSERT_TRUE(db.add_font_file(testing::dejavu("DejaVuSerif.ttf")).ok());
+    if (db.faces().size() <= 1) GTEST_SKIP() << "fontconfig lists no fonts";
+    EXPECT_FALSE(db.faces().front().system);
+    EXPECT_TRUE(db.faces().back().system);
+    EXPECT_EQ(db.generic_family(GenericFamily::kMonospace), "No Such Family");
+    EXPECT_EQ(db.default_family(), "DejaVu Serif");
+    // The mappings not set are fontconfig's (or the DejaVu defaults): never empty.
+    EXPECT_FALSE(db.generic_family(GenericFamily::kSerif).empty());
+}
+
 }  // namespace
 }  // namespace vellum::text
