@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <utility>
 
 namespace vellum::cli {
@@ -29,7 +30,11 @@ ProgressReporter::ProgressReporter(ProgressStyle style, std::string label,
     : style_(style),
       label_(std::move(label)),
       start_(std::chrono::steady_clock::now()),
-      delay_(delay) {}
+      delay_(delay) {
+    // A bar must fit the terminal's line or "\r" redraws wrap into a scroll: the file name
+    // alone there; lines keep the path as given, like error messages.
+    if (style_ == ProgressStyle::kBar) label_ = std::filesystem::path(label_).filename().string();
+}
 
 ProgressReporter::~ProgressReporter() {
     if (bar_open_) std::fputc('\n', stderr);

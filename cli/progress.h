@@ -25,8 +25,8 @@ ProgressStyle progress_style(bool quiet, bool exclusive);
 /// one per render, on its thread.
 class ProgressReporter {
   public:
-    /// `label` names the document in the output; nothing is shown before `delay` has passed
-    /// since construction. Default delay: 1 s.
+    /// `label` names the document in the output (a bar shows its file name only); nothing is shown
+    /// before `delay` has passed since construction. Default delay: 1 s.
     ProgressReporter(ProgressStyle style, std::string label,
                      std::chrono::milliseconds delay = std::chrono::seconds(1));
     /// Ends a bar left open (a failed render) with a newline.

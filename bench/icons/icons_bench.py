@@ -12,7 +12,8 @@ slows down or speeds up does not favour one):
   process  one `vellum render` per file for --backend gl and cairo, one rsvg-convert per file;
   batch    one `vellum render --list FILE -o DIR/` per backend (all files in one process),
            and with --jobs N when --jobs is given.
-The table gives min, median and max seconds over the rounds and the throughput at the median.
+The table gives min, median and max seconds over the rounds, wall clock and CPU (user + system
+of the child processes, every thread), and the throughput at the median wall time.
 After timing, each GL and Cairo render is compared with rsvg-convert's (vellum compare) and the
 icons that differ most are named, for looking at.
 """
@@ -21,6 +22,7 @@ import argparse
 import hashlib
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -58,10 +60,18 @@ def pick_icons(icons_root, per_theme):
     return picked
 
 
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def timed(fn):
+    """Wall seconds, CPU seconds of the child processes (user + system, all their threads),
+    and the failure count. CPU time is the steadier figure on a shared machine."""
+    cpu = children_cpu()
     start = time.perf_counter()
     failures = fn()
-    return time.perf_counter() - start, failures
+    return time.perf_counter() - start, children_cpu() - cpu, failures
 
 
 def per_process(cmd_for, inputs, outdir):
@@ -138,6 +148,7 @@ def main():
             ("batch", f"vellum cairo --jobs {args.jobs}", vellum_batch("cairo", args.jobs)),
         ]
     times = {(mode, name): [] for mode, name, _ in cases}
+    cpu_times = {(mode, name): [] for mode, name, _ in cases}
     failures = {}
     for r in range(args.rounds):
         for mode in ("process", "batch"):
@@ -145,28 +156,35 @@ def main():
             if r % 2 == 1:
                 group.reverse()
             for mode_, name, fn in group:
-                seconds, failed = timed(fn)
+                seconds, cpu, failed = timed(fn)
                 times[(mode_, name)].append(seconds)
+                cpu_times[(mode_, name)].append(cpu)
                 failures[(mode_, name)] = failed
-                print(f"round {r + 1}: {mode_:7} {name:24} {seconds:7.2f} s", file=sys.stderr)
+                print(f"round {r + 1}: {mode_:7} {name:26} {seconds:7.2f} s wall "
+                      f"{cpu:7.2f} s CPU", file=sys.stderr)
 
     n = len(inputs)
     print(f"\n{n} icons ({args.per_theme} per theme: {', '.join(THEMES)}), {WIDTH} px wide, "
           f"{args.rounds} rounds, {time.strftime('%Y-%m-%d')}, {os.cpu_count()} CPUs")
-    print(f"{'mode':8} {'renderer':26} {'min s':>7} {'median':>7} {'max s':>7} "
-          f"{'files/s':>8} {'failed':>6}")
+    print(f"{'mode':8} {'renderer':26} {'wall s: min':>11} {'median':>7} {'max':>7} "
+          f"{'files/s':>8} {'CPU s: min':>11} {'median':>7} {'max':>7} {'failed':>6}")
     for mode, name, _ in cases:
         t = times[(mode, name)]
+        c = cpu_times[(mode, name)]
         med = statistics.median(t)
-        print(f"{mode:8} {name:26} {min(t):7.2f} {med:7.2f} {max(t):7.2f} {n / med:8.1f} "
+        print(f"{mode:8} {name:26} {min(t):11.2f} {med:7.2f} {max(t):7.2f} {n / med:8.1f} "
+              f"{min(c):11.2f} {statistics.median(c):7.2f} {max(c):7.2f} "
               f"{failures[(mode, name)]:6}")
 
-    def med(mode, name):
-        return statistics.median(times[(mode, name)])
-    print(f"\nper process, GL time / Cairo time: "
-          f"{med('process', 'vellum gl') / med('process', 'vellum cairo'):.2f} (target <= 2)")
-    print(f"batch, GL throughput / Cairo throughput: "
-          f"{med('batch', 'vellum cairo') / med('batch', 'vellum gl'):.2f} (target >= 1.5)")
+    def med(table, mode, name):
+        return statistics.median(table[(mode, name)])
+    for label, table in (("wall", times), ("CPU", cpu_times)):
+        print(f"\n{label}: per process, GL time / Cairo time: "
+              f"{med(table, 'process', 'vellum gl') / med(table, 'process', 'vellum cairo'):.2f}"
+              f" (target <= 2)")
+        print(f"{label}: batch, GL throughput / Cairo throughput: "
+              f"{med(table, 'batch', 'vellum cairo') / med(table, 'batch', 'vellum gl'):.2f}"
+              f" (target >= 1.5)")
 
     # Agreement with rsvg-convert, untimed: the icons where each backend differs most.
     for backend in ("gl", "cairo"):

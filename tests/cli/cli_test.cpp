@@ -448,7 +448,8 @@ TEST_F(Cli, BatchWritesOnePngPerInputNamedAfterIt) {
         const fs::path out = dir_ / (std::string("out-") + backend);
         std::string args = "render";
         for (const fs::path& in : inputs) args += " " + quote(in.string());
-        const RunResult r = run(args + " -o " + quote(out.string() + "/") + " --backend " + backend);
+        const RunResult r =
+            run(args + " -o " + quote(out.string() + "/") + " --backend " + backend);
         ASSERT_EQ(r.exit_code, 0) << backend << ": " << r.err;
         EXPECT_TRUE(r.err.empty()) << r.err;
         for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -490,8 +491,7 @@ TEST_F(Cli, BadDocumentInTheMiddleIsReportedAndTheBatchGoesOn) {
                                 " -o " + quote(out.string() + "/") + " --backend " + backend);
         EXPECT_EQ(r.exit_code, 1) << backend;
         // "vellum: error: FILE:LINE:COL: what", the line of the unclosed tag's successor.
-        EXPECT_NE(r.err.find("vellum: error: " + bad.string() + ":5:"), std::string::npos)
-            << r.err;
+        EXPECT_NE(r.err.find("vellum: error: " + bad.string() + ":5:"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("vellum: error: " + missing.string() + ": "), std::string::npos)
             << r.err;
         EXPECT_TRUE(fs::exists(out / "first.png")) << backend;
@@ -509,9 +509,10 @@ TEST_F(Cli, SameBasenamesNeverOverwriteEachOther) {
     write_text(b, batch_document(1));
     write_text(c, batch_document(2));
     const fs::path out = dir_ / "out";
-    const std::string inputs = quote(a.string()) + " " + quote(b.string()) + " " + quote(c.string());
-    const RunResult r = run("render " + inputs + " -o " + quote(out.string() + "/") +
-                            " --backend cairo");
+    const std::string inputs =
+        quote(a.string()) + " " + quote(b.string()) + " " + quote(c.string());
+    const RunResult r =
+        run("render " + inputs + " -o " + quote(out.string() + "/") + " --backend cairo");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // In input order: the first keeps the name, the others get -2 and -3, and each rename is
     // said on stderr naming both inputs.
@@ -527,8 +528,8 @@ TEST_F(Cli, SameBasenamesNeverOverwriteEachOther) {
               std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find((out / "icon-3.png").string()), std::string::npos) << r.err;
-    const RunResult quiet = run("render " + inputs + " -o " + quote(out.string() + "/") +
-                                " --backend cairo --quiet");
+    const RunResult quiet =
+        run("render " + inputs + " -o " + quote(out.string() + "/") + " --backend cairo --quiet");
     EXPECT_EQ(quiet.exit_code, 0);
     EXPECT_TRUE(quiet.err.empty()) << quiet.err;
 }
@@ -544,17 +545,17 @@ TEST_F(Cli, ListFileAndListOnStdin) {
     const RunResult from_file = run("render --list " + quote((dir_ / "list.txt").string()) +
                                     " -o " + quote((dir_ / "out1").string() + "/"));
     ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
-    const RunResult from_stdin = run("render --list - -o " + quote((dir_ / "out2").string() + "/") +
-                                         " --backend cairo",
-                                     (dir_ / "list.txt").string());
+    const RunResult from_stdin =
+        run("render --list - -o " + quote((dir_ / "out2").string() + "/") + " --backend cairo",
+            (dir_ / "list.txt").string());
     ASSERT_EQ(from_stdin.exit_code, 0) << from_stdin.err;
     for (int i = 0; i < 3; ++i) {
         const std::string name = "l" + std::to_string(i) + ".png";
         EXPECT_TRUE(fs::exists(dir_ / "out1" / name)) << name;
         EXPECT_TRUE(fs::exists(dir_ / "out2" / name)) << name;
     }
-    const RunResult no_list =
-        run("render --list " + quote((dir_ / "absent.txt").string()) + " -o " + quote(dir_.string()));
+    const RunResult no_list = run("render --list " + quote((dir_ / "absent.txt").string()) +
+                                  " -o " + quote(dir_.string()));
     EXPECT_EQ(no_list.exit_code, 1);
     EXPECT_EQ(no_list.err.rfind("vellum: error: ", 0), 0u) << no_list.err;
 }
@@ -692,8 +693,8 @@ TEST_F(Cli, ProgressLinesOnStderrWhenNotATerminal) {
     // --progress-delay 0 shows progress at once; stderr is a file here, so plain lines, each
     // percentage at least the one before, ending at 100 %.
     const fs::path png = dir_ / "out.png";
-    const std::string base = "render " + quote(fixture("banner.svg")) + " -o " +
-                             quote(png.string()) + " --width 20000";
+    const std::string base =
+        "render " + quote(fixture("banner.svg")) + " -o " + quote(png.string()) + " --width 20000";
     const RunResult r = run(base + " --progress-delay 0");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::regex line_re("vellum: .*banner\\.svg: ([0-9]+)% \\([0-9.]+ s\\)");
@@ -719,8 +720,8 @@ TEST_F(Cli, ProgressLinesOnStderrWhenNotATerminal) {
     const RunResult q = run(base + " --progress-delay 0 --quiet");
     ASSERT_EQ(q.exit_code, 0);
     EXPECT_TRUE(q.err.empty()) << q.err;
-    const RunResult quick = run("render " + quote(fixture("solid-rect.svg")) + " -o " +
-                                quote(png.string()));
+    const RunResult quick =
+        run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(png.string()));
     ASSERT_EQ(quick.exit_code, 0);
     EXPECT_TRUE(quick.err.empty()) << quick.err;
 }
