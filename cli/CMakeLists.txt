@@ -1,4 +1,4 @@
-# The vellum executable (DESIGN.md §6).
+# The vellum executable (docs/architecture.md §6).
 add_executable(vellum
     args.cpp
     batch.cpp

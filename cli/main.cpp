@@ -1,5 +1,5 @@
 // The vellum executable: `render` (one document, or a batch) and `compare`, the contract of
-// DESIGN.md §6. Exit codes: 0 success, 1 bad input, 2 bad usage (cli/args.h).
+// docs/architecture.md §6. Exit codes: 0 success, 1 bad input, 2 bad usage (cli/args.h).
 
 #include <cstdio>
 #include <optional>

@@ -1,5 +1,5 @@
-// The vellum executable against the DESIGN.md §6 contract: exit codes 0/1/2, the error
-// message format, no output on error, stdin/stdout, --width scaling, compare; batch mode
+// The vellum executable against the docs/architecture.md §6 contract: exit codes 0/1/2, the
+// error message format, no output on error, stdin/stdout, --width scaling, compare; batch mode
 // (issue #13): output names, a bad document amid good ones, --list, --jobs, bounded memory;
 // progress on stderr.
 
