@@ -309,6 +309,8 @@ int run_render(const std::vector<std::string>& argv) {
     const std::unique_ptr<text::FontDatabase> fonts = make_font_database(args.fonts);
     svg_options.fonts = fonts.get();
     svg_options.allow_external = args.allow_external;
+    // Images decode no larger than drawn at the requested output size (svg.h, OutputHint).
+    svg_options.output = {args.width_px, args.height_px, args.zoom};
     Result<SvgDocument> doc = load_svg(args.input, svg_options);
     if (!doc) return input_error(doc.error().message);
     if (args.verbose) {

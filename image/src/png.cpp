@@ -392,7 +392,12 @@ std::optional<std::string> chunk_past_the_end(std::span<const std::uint8_t> byte
     return std::nullopt;
 }
 
-Result<Pixmap> decode_png(std::span<const std::uint8_t> bytes) {
+namespace {
+
+// Reads the header into `rs` and checks the declared size against the side limit and
+// `max_pixels`: nothing is allocated for pixels before this passes.
+Status read_checked_header(ReadStructs& rs, std::span<const std::uint8_t> bytes,
+                           std::uint64_t max_pixels) {
     const std::string where = "PNG";
     if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0) {
         return make_error(ErrorCode::kParse, where + ": not a PNG file (bad signature)");
@@ -400,15 +405,34 @@ Result<Pixmap> decode_png(std::span<const std::uint8_t> bytes) {
     if (std::optional<std::string> bad = chunk_past_the_end(bytes)) {
         return make_error(ErrorCode::kParse, where + ": " + *bad);
     }
-    ReadStructs rs;
     rs.ctx.reader = MemoryReader{bytes.data(), bytes.size(), 0};
     if (!guarded_read_header(&rs.ctx)) return png_failure(ErrorCode::kParse, where, rs.ctx.err);
+    const std::string size = std::to_string(rs.ctx.width) + "x" + std::to_string(rs.ctx.height);
     if (rs.ctx.width > kMaxSide || rs.ctx.height > kMaxSide ||
         std::uint64_t{rs.ctx.width} * rs.ctx.height * 4u > kMaxDecodedBytes) {
-        return make_error(ErrorCode::kLimit, where + ": image " + std::to_string(rs.ctx.width) +
-                                                 "x" + std::to_string(rs.ctx.height) +
-                                                 " exceeds the 32768 px / 1 GiB limit");
+        return make_error(ErrorCode::kLimit,
+                          where + ": image " + size + " exceeds the 32768 px / 1 GiB limit");
     }
+    if (std::uint64_t{rs.ctx.width} * rs.ctx.height > max_pixels) {
+        return make_error(ErrorCode::kLimit, where + ": image " + size +
+                                                 " exceeds the decoded-pixel budget of " +
+                                                 std::to_string(max_pixels) + " (limit)");
+    }
+    return Ok{};
+}
+
+}  // namespace
+
+Result<ImageSize> png_size(std::span<const std::uint8_t> bytes) {
+    ReadStructs rs;
+    if (Status st = read_checked_header(rs, bytes, kMaxDecodedBytes); !st) return st.error();
+    return ImageSize{static_cast<int>(rs.ctx.width), static_cast<int>(rs.ctx.height)};
+}
+
+Result<Pixmap> decode_png(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+    const std::string where = "PNG";
+    ReadStructs rs;
+    if (Status st = read_checked_header(rs, bytes, options.max_pixels); !st) return st.error();
     const int width = static_cast<int>(rs.ctx.width);
     const int height = static_cast<int>(rs.ctx.height);
     if (rs.ctx.rowbytes != static_cast<std::size_t>(width) * 4) {

@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <utility>
 #include <variant>
 
 #include "masking.h"
+#include "vellum/image/decode_options.h"
 #include "vellum/image/jpeg.h"
 #include "vellum/image/png.h"
 #include "vellum/vector/path_builder.h"
@@ -41,6 +43,15 @@ constexpr std::size_t kMaxImageNodes = 1'000'000;
 thread_local std::size_t g_image_nodes = 0;
 // Decoded images of the current top-level document, by base directory and href.
 thread_local std::map<std::pair<std::string, std::string>, Result<ImageContent>> g_cache;
+// Encoded raster bytes the current top-level document holds (each image's until the document
+// is built, so that each placement can decode at its own size): at most this many.
+constexpr std::size_t kMaxEncodedBytes = std::size_t{256} << 20;
+thread_local std::size_t g_encoded_bytes = 0;
+// Raster decodes of the current top-level document, by encoded data and decoded size, and the
+// pixels they hold in all (against SvgOptions::max_image_pixels).
+thread_local std::map<std::pair<const void*, std::pair<int, int>>, std::shared_ptr<const Pixmap>>
+    g_decoded;
+thread_local std::uint64_t g_decoded_pixels = 0;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 
@@ -166,7 +177,11 @@ Result<ImageContent> decode_svg(std::span<const std::uint8_t> bytes, const SvgOp
     }
     ++g_image_nesting;
     const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    Result<SvgDocument> doc = parse_svg(text, options);
+    // The image's document is parsed once for every placement, so its scale is not known:
+    // its own raster images decode at full size (within the same budget).
+    SvgOptions nested = options;
+    nested.output = OutputHint{std::nullopt, std::nullopt, std::numeric_limits<double>::infinity()};
+    Result<SvgDocument> doc = parse_svg(text, nested);
     --g_image_nesting;
     if (!doc) return doc.error();
     ImageContent content;
@@ -230,6 +245,9 @@ std::optional<Path> rect_path(double w, double h) {
 
 void reset_image_state() {
     g_cache.clear();
+    g_decoded.clear();
+    g_encoded_bytes = 0;
+    g_decoded_pixels = 0;
     g_image_documents = 0;
     g_image_nodes = 0;
 }
@@ -266,20 +284,30 @@ Result<ImageContent> decode_image(std::span<const std::uint8_t> bytes, std::stri
     const auto starts = [&](std::span<const std::uint8_t> sig) {
         return bytes.size() >= sig.size() && std::equal(sig.begin(), sig.end(), bytes.begin());
     };
-    const auto raster = [](Result<Pixmap> pixmap) -> Result<ImageContent> {
-        if (!pixmap) return pixmap.error();
-        if (pixmap->width() <= 0 || pixmap->height() <= 0) {
+    // A raster image: its header now (the size placement needs, and the side limits), its
+    // pixels where it is placed.
+    const auto raster = [&](RasterFormat format, Result<ImageSize> size) -> Result<ImageContent> {
+        if (!size) return size.error();
+        if (size->width <= 0 || size->height <= 0) {
             return make_error(ErrorCode::kParse, "the image is empty");
         }
+        if (bytes.size() > kMaxEncodedBytes - std::min(g_encoded_bytes, kMaxEncodedBytes)) {
+            return make_error(ErrorCode::kLimit, "the document's raster images exceed " +
+                                                     std::to_string(kMaxEncodedBytes >> 20) +
+                                                     " MiB of encoded data (limit)");
+        }
+        g_encoded_bytes += bytes.size();
         ImageContent content;
-        content.width = pixmap->width();
-        content.height = pixmap->height();
-        content.raster = std::make_shared<const Pixmap>(std::move(*pixmap));
+        content.width = size->width;
+        content.height = size->height;
+        content.format = format;
+        content.encoded =
+            std::make_shared<const std::vector<std::uint8_t>>(bytes.begin(), bytes.end());
         return content;
     };
-    if (starts(kPng)) return raster(decode_png(bytes));
+    if (starts(kPng)) return raster(RasterFormat::kPng, png_size(bytes));
     if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) {
-        return raster(decode_jpeg(bytes));
+        return raster(RasterFormat::kJpeg, jpeg_size(bytes));
     }
     if (bytes.size() >= 2 && bytes[0] == 0x1F && bytes[1] == 0x8B) {
         auto text = gunzip(bytes);
@@ -361,8 +389,60 @@ Result<ImageContent> load_image(std::string_view href, const SvgOptions& options
     return it->second;
 }
 
+double output_scale(const OutputHint& hint, std::optional<double> width,
+                    std::optional<double> height) {
+    constexpr double kUnknown = std::numeric_limits<double>::infinity();
+    if (hint.width_px) return width && *width > 0.0 ? *hint.width_px / *width : kUnknown;
+    if (hint.height_px) return height && *height > 0.0 ? *hint.height_px / *height : kUnknown;
+    return hint.zoom.value_or(1.0);
+}
+
+namespace {
+
+// Decodes `content` for drawing at `wanted_w` × `wanted_h` device pixels (0: full size) within
+// what is left of the document's budget, sharing one decode per image and decoded size. The
+// budget is checked against the header's size before the decoder allocates anything (and the
+// JPEG decoder goes below the wanted size, to 1/8, to fit).
+Result<std::shared_ptr<const Pixmap>> decode_raster(const ImageContent& content, double wanted_w,
+                                                    double wanted_h, const SvgOptions& options) {
+    const std::uint64_t left =
+        options.max_image_pixels - std::min(g_decoded_pixels, options.max_image_pixels);
+    const auto side = [](double v) {
+        // Past 32768 (the decoders' side limit) every size is full size.
+        return std::isfinite(v) && v > 0.0 ? static_cast<int>(std::ceil(std::min(v, 65536.0))) : 0;
+    };
+    DecodeOptions decode;
+    decode.max_pixels = left;
+    decode.min_width = side(wanted_w);
+    decode.min_height = side(wanted_h);
+    const ImageSize full{static_cast<int>(content.width), static_cast<int>(content.height)};
+    const ImageSize size =
+        content.format == RasterFormat::kJpeg ? jpeg_decoded_size(full, decode) : full;
+    const auto key = std::make_pair(static_cast<const void*>(content.encoded.get()),
+                                    std::make_pair(size.width, size.height));
+    if (const auto it = g_decoded.find(key); it != g_decoded.end()) return it->second;
+    Result<Pixmap> pixmap = content.format == RasterFormat::kJpeg
+                                ? decode_jpeg(*content.encoded, decode)
+                                : decode_png(*content.encoded, decode);
+    if (!pixmap) {
+        if (pixmap.error().code != ErrorCode::kLimit) return pixmap.error();
+        return make_error(ErrorCode::kLimit, pixmap.error().message +
+                                                 " (what is left of the document's " +
+                                                 std::to_string(options.max_image_pixels) +
+                                                 " decoded pixels for images)");
+    }
+    g_decoded_pixels +=
+        static_cast<std::uint64_t>(pixmap->width()) * static_cast<std::uint64_t>(pixmap->height());
+    auto shared = std::make_shared<const Pixmap>(std::move(*pixmap));
+    g_decoded.emplace(key, shared);
+    return shared;
+}
+
+}  // namespace
+
 std::optional<Node> place_image(const ImageContent& content, const ImagePlacement& placement,
-                                const std::function<void(std::string)>& warn) {
+                                const SvgOptions& options,
+                                const std::function<void(std::string_view, std::string)>& warn) {
     const double iw = content.width;
     const double ih = content.height;
     if (!(iw > 0.0) || !(ih > 0.0) || !std::isfinite(iw) || !std::isfinite(ih)) {
@@ -387,16 +467,37 @@ std::optional<Node> place_image(const ImageContent& content, const ImagePlacemen
     std::optional<Transform> map =
         aspect_transform(iw, ih, viewport, placement.preserve_aspect_ratio, &slice);
     if (!map) {
-        warn("invalid preserveAspectRatio '" + placement.preserve_aspect_ratio + "' ignored");
+        warn("preserveAspectRatio",
+             "invalid preserveAspectRatio '" + placement.preserve_aspect_ratio + "' ignored");
         map = aspect_transform(iw, ih, viewport, "xMidYMid meet", &slice);
     }
     Group g;
     g.transform = *map;
-    if (content.raster != nullptr) {
+    if (content.encoded != nullptr) {
         std::optional<Path> path = rect_path(iw, ih);
         if (!path) return std::nullopt;
+        // Drawn at the aspect mapping's scale times the device scale above the element.
+        const double scale = placement.device_scale;
+        const double drawn_w = iw * std::abs(map->a()) * scale;
+        const double drawn_h = ih * std::abs(map->d()) * scale;
+        Result<std::shared_ptr<const Pixmap>> pixels =
+            decode_raster(content, drawn_w, drawn_h, options);
+        if (!pixels) {
+            warn("href", "image not rendered: " + pixels.error().message);
+            return std::nullopt;
+        }
+        const int pw = (*pixels)->width();
+        const int ph = (*pixels)->height();
+        if ((pw < iw && pw < std::floor(drawn_w)) || (ph < ih && ph < std::floor(drawn_h))) {
+            warn("href", "image decoded at " + std::to_string(pw) + "x" + std::to_string(ph) +
+                             ", below its drawn size, to fit the document's " +
+                             std::to_string(options.max_image_pixels) +
+                             " decoded pixels for images");
+        }
         ImagePaint paint;
-        paint.image = content.raster;
+        paint.image = *pixels;
+        // A smaller decode still fills the intrinsic box.
+        paint.transform = Transform::scale(iw / pw, ih / ph);
         paint.filter = placement.filter;
         // The rectangle bounds the image; padding keeps its edges sharp where sampling would
         // fade into transparency (resvg pads its image pattern the same way).

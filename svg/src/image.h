@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,10 +37,16 @@ int& image_base_depth();
 /// images cached for the last one and its count of SVG image documents.
 void reset_image_state();
 
-/// The decoded content of an image reference.
+/// The raster formats `image` decodes.
+enum class RasterFormat : std::uint8_t { kNone, kPng, kJpeg };
+
+/// The content of an image reference. A raster image is kept encoded, its size read from the
+/// header: it is decoded where it is placed (place_image), at the size it is drawn there.
 struct ImageContent {
-    /// A raster image (premultiplied), or null.
-    std::shared_ptr<const Pixmap> raster;
+    /// A raster image's encoded bytes (PNG or JPEG), or null.
+    std::shared_ptr<const std::vector<std::uint8_t>> encoded;
+    /// The format of `encoded`. Default: kNone.
+    RasterFormat format = RasterFormat::kNone;
     /// An SVG image's scene (its size and root group), when not raster.
     std::optional<Scene> svg;
     /// Scene nodes in `svg` (groups and shapes), for the per-document budget. Default: 0.
@@ -48,9 +56,16 @@ struct ImageContent {
     double height = 0.0;
 };
 
+/// Device pixels per document unit for `hint` (svg.h's OutputHint) and the document's size
+/// (nullopt: not known before the content is built); infinity when the hint needs a size that
+/// is not known.
+double output_scale(const OutputHint& hint, std::optional<double> width,
+                    std::optional<double> height);
+
 /// Decodes `bytes` by their signature (PNG, JPEG, gzip → SVGZ, else SVG text; `media_type`
-/// only breaks ties). An SVG image is parsed with `options` (fonts, base_dir; nested images
-/// count against a depth limit of 4). Errors carry a message for the diagnostic.
+/// only breaks ties): a raster image's header only (its pixels wait for place_image); an SVG
+/// image is parsed with `options` (fonts, base_dir; nested images count against a depth limit
+/// of 4). Errors carry a message for the diagnostic.
 Result<ImageContent> decode_image(std::span<const std::uint8_t> bytes, std::string_view media_type,
                                   const SvgOptions& options);
 
@@ -76,13 +91,23 @@ struct ImagePlacement {
     /// The Node::source of the nodes place_image makes (the image element's). Default:
     /// unknown.
     SourcePos source;
+    /// Device pixels per user unit where the element is drawn, an upper bound (the largest
+    /// scale of the transforms above it and of the output, svg.h's OutputHint); a raster image
+    /// is decoded no larger than that needs. Infinity: unknown, full size. Default: infinity.
+    double device_scale = std::numeric_limits<double>::infinity();
 };
 
 /// The scene node for `content` placed by `placement`: a group mapping the image's
 /// intrinsic box onto the viewport, clipped to the viewport when the image overflows it
-/// (slice). nullopt when nothing shows (a zero or negative size). `warn` receives problems
-/// with the attributes (an invalid preserveAspectRatio falls back to the default).
+/// (slice). A raster image is decoded here, at the smallest size that covers its drawn size
+/// (placement.device_scale), within what is left of the document's decoded-pixel budget
+/// (options.max_image_pixels, over every image of the top-level document); decodes are shared
+/// per image and decoded size. nullopt when nothing shows (a zero or negative size, or an
+/// image that cannot be decoded). `warn` receives the problems, with the attribute they are
+/// about (an invalid preserveAspectRatio falls back to the default; a failed decode names
+/// href).
 std::optional<Node> place_image(const ImageContent& content, const ImagePlacement& placement,
-                                const std::function<void(std::string)>& warn);
+                                const SvgOptions& options,
+                                const std::function<void(std::string_view, std::string)>& warn);
 
 }  // namespace vellum::detail

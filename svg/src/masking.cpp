@@ -204,7 +204,7 @@ Masking::Outcome Masking::clip_mask(const xmlNode* clip, const Target& target,
     // the bounding-box units (CSS Masking 1 §6.1).
     inner->transform = target.to_parent * host_.transform_attr(clip);
     if (obb) inner->transform = inner->transform * bbox_transform(*target.bbox);
-    host_.build_resource_children(clip, true, inner->children);
+    host_.build_resource_children(clip, true, inner->transform, inner->children);
     Outcome outcome = inner->children.empty() ? Outcome::kHide : Outcome::kOk;
     // A clip-path on the clipPath itself intersects, in the same user space as this one.
     std::shared_ptr<const Mask> nested;
@@ -274,7 +274,7 @@ Masking::Outcome Masking::mask_mask(const xmlNode* mask_element, const Target& t
     Group inner;
     inner.transform = target.to_parent;
     if (obb_content) inner.transform = inner.transform * bbox_transform(*target.bbox);
-    host_.build_resource_children(mask_element, false, inner.children);
+    host_.build_resource_children(mask_element, false, inner.transform, inner.children);
     Outcome outcome = Outcome::kOk;
     // A mask on the mask multiplies in, resolved against the same element.
     std::shared_ptr<const Mask> nested;

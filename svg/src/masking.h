@@ -42,8 +42,11 @@ class MaskingHost {
     virtual std::string declared_link(const xmlNode* n, MaskLink link) = 0;
     /// Renders the children of clipPath or mask element `resource` into `out` as the document
     /// would, styled from the resource's own ancestors; `clip`: in clip mode (shapes, text and
-    /// use of them only, as opaque black fills with clip-rule, no strokes).
+    /// use of them only, as opaque black fills with clip-rule, no strokes). `content_transform`
+    /// maps the content into the referencing element's parent (the scale images are drawn
+    /// at, image.h).
     virtual void build_resource_children(const xmlNode* resource, bool clip,
+                                         const Transform& content_transform,
                                          std::vector<Node>& out) = 0;
     /// The `transform` attribute of `n` (identity when absent or invalid).
     virtual Transform transform_attr(const xmlNode* n) = 0;

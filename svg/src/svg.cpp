@@ -386,6 +386,9 @@ class Builder {
             root_group.transform = parse_transform_attr(root, *t) * root_group.transform;
         }
         root_group.opacity = style.opacity;
+        // Device pixels per user unit of the root's children, for images (OutputHint).
+        device_scale_ =
+            root_group.transform.max_scale() * detail::output_scale(options_.output, width, height);
         if (conditions_pass(root)) build_children(root, style, root_group.children);
         // clip-path and mask on the root apply in its user space, where the children are.
         masking_.apply(root, style.clip_path, style.mask, Transform(), root_group.children, 0);
@@ -1132,6 +1135,7 @@ class Builder {
         if (const std::optional<std::string> t = attribute(n, "transform")) {
             transform = parse_transform_attr(n, *t);
         }
+        const ScaleScope scaled(device_scale_, transform.max_scale());
 
         if (name == "g" || name == "a" || name == "switch") {
             // A link renders as a group (SVG 2 §16.3); a switch as a group of its first child
@@ -1342,8 +1346,10 @@ class Builder {
         }
         place.filter = style.image_filter;
         place.source = source_of(n);
+        place.device_scale = device_scale_;
         std::optional<Node> node = detail::place_image(
-            *content, place, [&](std::string message) { warn(n, "preserveAspectRatio", message); });
+            *content, place, options_,
+            [&](std::string_view attr, std::string message) { warn(n, attr, std::move(message)); });
         if (!node) return;
         Group g;
         g.transform = transform;
@@ -1360,9 +1366,10 @@ class Builder {
         // SVG 2 §8.2: a zero width or height disables rendering (negative is an error).
         if (!(w > 0.0) || !(h > 0.0)) return;
         const std::optional<ViewBox> vb = parse_view_box(content);
+        const Transform view = vb ? view_box_transform(*vb, content, w, h) : Transform();
         Group g;
-        g.transform = transform * Transform::translate(x, y);
-        if (vb) g.transform = g.transform * view_box_transform(*vb, content, w, h);
+        g.transform = transform * Transform::translate(x, y) * view;
+        const ScaleScope scaled(device_scale_, view.max_scale());
         g.opacity = style.opacity;
         if (!style.overflow_visible) {
             // The viewport clips (SVG 2 §8.2, overflow hidden): its rectangle, given in the
@@ -1426,10 +1433,13 @@ class Builder {
             const double w = size("width", LengthAxis::kX, context_.viewport_width);
             const double h = size("height", LengthAxis::kY, context_.viewport_height);
             Transform t = transform * Transform::translate(x, y);
+            double target_scale = 1.0;  // The target's own transform (its content's scale).
             if (target_name == "svg") {
                 // As a nested svg: its transform, then its x/y.
                 if (const std::optional<std::string> st = attribute(target, "transform")) {
-                    t = t * parse_transform_attr(target, *st);
+                    const Transform own = parse_transform_attr(target, *st);
+                    t = t * own;
+                    target_scale = own.max_scale();
                 }
                 t = t * Transform::translate(length_attr(target, "x", LengthAxis::kX, 0.0),
                                              length_attr(target, "y", LengthAxis::kY, 0.0));
@@ -1441,6 +1451,7 @@ class Builder {
             Group g;
             g.transform = t;
             g.opacity = style.opacity;
+            const ScaleScope scaled(device_scale_, target_scale);
             build_viewport(n, target, target_style, Transform(), 0.0, 0.0, w, h, g.children);
             out.push_back(node_of(n, std::move(g)));
             return;
@@ -1696,8 +1707,10 @@ class Builder {
             return detail::parse_func_iri(*v).value_or(std::string());
         }
         void build_resource_children(const xmlNode* resource, bool clip,
+                                     const Transform& content_transform,
                                      std::vector<Node>& out) override {
             const ComputedStyle style = b.style_chain(resource);
+            const ScaleScope scaled(b.device_scale_, content_transform.max_scale());
             const bool saved = b.clip_mode_;
             b.clip_mode_ = clip;
             b.build_children(resource, style, out);
@@ -1789,6 +1802,8 @@ class Builder {
             const ComputedStyle style = b.style_chain(pattern);
             const bool saved_clip = b.clip_mode_;
             const std::optional<Rect> saved_box = b.paint_box_;
+            // Tiles are drawn at a scale known only when rendering: images at full size.
+            const ScaleScope unknown(b.device_scale_, std::numeric_limits<double>::infinity());
             b.clip_mode_ = false;
             b.paint_box_.reset();
             b.build_children(pattern, style, out);
@@ -1801,6 +1816,25 @@ class Builder {
         }
     };
     PaintHostImpl paint_host_{*this};
+    // Device pixels per user unit where the element being built is drawn: an upper bound, the
+    // product of the scales of the transforms above it and of the output (SvgOptions::output),
+    // so that images decode no larger than drawn (image.h, ImagePlacement::device_scale).
+    // Infinity where it is not known until rendering (pattern tiles).
+    double device_scale_ = std::numeric_limits<double>::infinity();
+    // Multiplies device_scale_ by a factor for its lifetime.
+    class ScaleScope {
+      public:
+        ScaleScope(double& scale, double factor) : scale_(scale), saved_(scale) {
+            scale_ = std::isfinite(factor) ? scale_ * factor : factor;
+        }
+        ~ScaleScope() { scale_ = saved_; }
+        ScaleScope(const ScaleScope&) = delete;
+        ScaleScope& operator=(const ScaleScope&) = delete;
+
+      private:
+        double& scale_;
+        double saved_;
+    };
     detail::PaintServers paint_servers_{paint_host_};
     // A text element's bounding box while its runs are made (objectBoundingBox paint units
     // refer to the whole element, SVG 2 §8.10).

@@ -1,8 +1,9 @@
+find_package(JPEG REQUIRED)
 vellum_test(image_tests
     SOURCES
         png_test.cpp
         diff_test.cpp
         jpeg_test.cpp
         halftone_test.cpp
-    DEPS vellum::image PNG::PNG
+    DEPS vellum::image PNG::PNG JPEG::JPEG
     LABEL image)

@@ -1,12 +1,23 @@
 // JPEG decoding (image/jpeg.h): a small libjpeg-turbo file, and bad or cut data that must be
-// an error or a partial image, never a crash (libjpeg's error exit longjmps out of jpeg.cpp).
+// an error or a partial image, never a crash (libjpeg's error exit longjmps out of jpeg.cpp);
+// sizes checked from the header before decoding, and decoding scaled by n/8.
 
 #include "vellum/image/jpeg.h"
 
 #include <gtest/gtest.h>
 
+// jpeglib.h needs size_t and FILE declared first.
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
+
+#include <jpeglib.h>
+
+#include "jpeg_encode.h"
 
 namespace vellum {
 namespace {
@@ -96,6 +107,122 @@ TEST(Jpeg, EveryTruncationIsHandled) {
             EXPECT_FALSE(r.error().message.empty());
         }
     }
+}
+
+// kRedJpeg with its frame header declaring `width` × `height` (the data stays 4 × 2's).
+std::vector<std::uint8_t> declaring(int width, int height) {
+    std::vector<std::uint8_t> bytes = kRedJpeg;
+    for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
+        if (bytes[i] == 0xFF && bytes[i + 1] == 0xC0) {
+            bytes[i + 5] = static_cast<std::uint8_t>(height >> 8);
+            bytes[i + 6] = static_cast<std::uint8_t>(height & 0xFF);
+            bytes[i + 7] = static_cast<std::uint8_t>(width >> 8);
+            bytes[i + 8] = static_cast<std::uint8_t>(width & 0xFF);
+            return bytes;
+        }
+    }
+    ADD_FAILURE() << "no SOF0 marker";
+    return bytes;
+}
+
+TEST(Jpeg, SizeComesFromTheHeaderAlone) {
+    auto size = jpeg_size(kRedJpeg);
+    ASSERT_TRUE(size.ok()) << size.error().message;
+    EXPECT_EQ(size->width, 4);
+    EXPECT_EQ(size->height, 2);
+    // A header declaring 30000 × 20000 (2.4 GB decoded) with a few bytes of data: the size is
+    // read without decoding.
+    auto huge = jpeg_size(declaring(30000, 20000));
+    ASSERT_TRUE(huge.ok()) << huge.error().message;
+    EXPECT_EQ(huge->width, 30000);
+    EXPECT_EQ(huge->height, 20000);
+    auto over = jpeg_size(declaring(32769, 8));
+    ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.error().code, ErrorCode::kLimit);
+}
+
+TEST(Jpeg, ABombPastTheBudgetIsRefusedFromItsHeader) {
+    // 32768² declared in a 600-byte file: at 1/8 it is still 4096² = 16.8 Mpx, over a budget
+    // of one million pixels, so nothing is decoded.
+    DecodeOptions options;
+    options.max_pixels = 1'000'000;
+    auto r = decode_jpeg(declaring(32768, 32768), options);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::kLimit);
+    EXPECT_NE(r.error().message.find("32768x32768"), std::string::npos) << r.error().message;
+    EXPECT_EQ(jpeg_decoded_size({32768, 32768}, options).width, 0);
+}
+
+TEST(Jpeg, TheBudgetScalesTheDecodeDown) {
+    // 20000 × 20000 declared (a few bytes of data: the rest decodes grey). A budget of 2^23
+    // pixels holds 1/8 (2500² = 6.25 Mpx) but not 2/8 (5000² = 25 Mpx); 2^22 holds neither.
+    DecodeOptions options;
+    options.max_pixels = std::uint64_t{1} << 23;
+    const ImageSize s = jpeg_decoded_size({20000, 20000}, options);
+    EXPECT_EQ(s.width, 2500);
+    EXPECT_EQ(s.height, 2500);
+    auto r = decode_jpeg(declaring(20000, 20000), options);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->width(), 2500);
+    EXPECT_EQ(r->height(), 2500);
+    options.max_pixels = std::uint64_t{1} << 22;
+    EXPECT_FALSE(decode_jpeg(declaring(20000, 20000), options).ok());
+}
+
+TEST(Jpeg, DecodesAtTheSmallestScaleCoveringTheWantedSize) {
+    const int w = 256;
+    const int h = 192;
+    const auto bytes = test::encode_rgb(test::smooth_picture(w, h), w, h);
+    auto full = decode_jpeg(bytes);
+    ASSERT_TRUE(full.ok()) << full.error().message;
+    ASSERT_EQ(full->width(), w);
+    // 60 × 40 wanted: 2/8 (64 × 48) is the smallest n/8 at least that large.
+    DecodeOptions options;
+    options.min_width = 60;
+    options.min_height = 40;
+    EXPECT_EQ(jpeg_decoded_size({w, h}, options).width, 64);
+    auto small = decode_jpeg(bytes, options);
+    ASSERT_TRUE(small.ok()) << small.error().message;
+    ASSERT_EQ(small->width(), 64);
+    ASSERT_EQ(small->height(), 48);
+    // The scaled decode is the full one averaged over 4 × 4 blocks, within a few levels (the
+    // scaled IDCT is not a box filter exactly; measured: 2 at most on this picture).
+    int worst = 0;
+    for (int y = 0; y < 48; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            int sum[3] = {0, 0, 0};
+            for (int j = 0; j < 4; ++j) {
+                for (int i = 0; i < 4; ++i) {
+                    const Rgba8 p = full->at(4 * x + i, 4 * y + j);
+                    sum[0] += p.r;
+                    sum[1] += p.g;
+                    sum[2] += p.b;
+                }
+            }
+            const Rgba8 q = small->at(x, y);
+            EXPECT_EQ(q.a, 255);
+            worst =
+                std::max({worst, std::abs(q.r - (sum[0] + 8) / 16),
+                          std::abs(q.g - (sum[1] + 8) / 16), std::abs(q.b - (sum[2] + 8) / 16)});
+        }
+    }
+    EXPECT_LE(worst, 4);
+    // Asking for more than the image has, or nothing, decodes at full size.
+    options.min_width = 1000;
+    auto big = decode_jpeg(bytes, options);
+    ASSERT_TRUE(big.ok());
+    EXPECT_EQ(big->width(), w);
+}
+
+TEST(Jpeg, ProgressiveDecodesScaledToo) {
+    const auto bytes = test::encode_rgb(test::smooth_picture(128, 128), 128, 128, true);
+    DecodeOptions options;
+    options.min_width = 16;
+    options.min_height = 16;
+    auto r = decode_jpeg(bytes, options);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->width(), 16);
+    EXPECT_EQ(r->height(), 16);
 }
 
 }  // namespace

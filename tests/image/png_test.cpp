@@ -2,6 +2,7 @@
 // errors and the no-partial-file rule.
 
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstdio>
@@ -304,6 +305,66 @@ TEST(Png, OversizedImageIsALimitError) {
     auto px = decode_png(bytes);
     ASSERT_FALSE(px.ok());
     EXPECT_EQ(px.error().code, ErrorCode::kLimit);
+}
+
+// An encoded PNG with its IHDR patched to declare `width` × `height` (CRC mended); the data
+// stays the small image's.
+std::vector<std::uint8_t> declaring(std::vector<std::uint8_t> bytes, std::uint32_t width,
+                                    std::uint32_t height) {
+    // IHDR's data starts after the signature, the length and the type: 8 + 4 + 4.
+    const std::size_t at = 16;
+    for (int i = 0; i < 4; ++i) {
+        bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(width >> (24 - 8 * i));
+        bytes[at + 4 + static_cast<std::size_t>(i)] =
+            static_cast<std::uint8_t>(height >> (24 - 8 * i));
+    }
+    // The CRC covers the type and the 13 data bytes.
+    const uLong crc = crc32(0, bytes.data() + 12, 17);
+    for (int i = 0; i < 4; ++i) {
+        bytes[29 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (24 - 8 * i));
+    }
+    return bytes;
+}
+
+TEST(Png, SizeComesFromTheHeaderAlone) {
+    Pixmap pixmap(6, 5);
+    auto bytes = encode_png(pixmap);
+    ASSERT_TRUE(bytes.ok());
+    auto size = png_size(*bytes);
+    ASSERT_TRUE(size.ok()) << size.error().message;
+    EXPECT_EQ(size->width, 6);
+    EXPECT_EQ(size->height, 5);
+    auto huge = png_size(declaring(*bytes, 16384, 16384));
+    ASSERT_TRUE(huge.ok()) << huge.error().message;
+    EXPECT_EQ(huge->width, 16384);
+    EXPECT_EQ(png_size(declaring(*bytes, 40000, 1)).error().code, ErrorCode::kLimit);
+}
+
+TEST(Png, ThePixelBudgetIsCheckedBeforeDecoding) {
+    Pixmap pixmap(6, 5);
+    pixmap.fill(rgba(1, 2, 3, 255));
+    auto bytes = encode_png(pixmap);
+    ASSERT_TRUE(bytes.ok());
+    DecodeOptions options;
+    options.max_pixels = 30;
+    EXPECT_TRUE(decode_png(*bytes, options).ok());
+    options.max_pixels = 29;
+    auto small = decode_png(*bytes, options);
+    ASSERT_FALSE(small.ok());
+    EXPECT_EQ(small.error().code, ErrorCode::kLimit);
+    // 10000² declared over 6 × 5 of data: refused as too large (from the header), not as
+    // corrupt data (which reading the pixels would have found).
+    options.max_pixels = 1'000'000;
+    auto bomb = decode_png(declaring(*bytes, 10000, 10000), options);
+    ASSERT_FALSE(bomb.ok());
+    EXPECT_EQ(bomb.error().code, ErrorCode::kLimit);
+    EXPECT_NE(bomb.error().message.find("10000x10000"), std::string::npos) << bomb.error().message;
+    // min_width/min_height do not apply to PNG: full size.
+    options.min_width = 2;
+    options.min_height = 2;
+    auto full = decode_png(*bytes, options);
+    ASSERT_TRUE(full.ok());
+    EXPECT_EQ(full->width(), 6);
 }
 
 TEST(Png, FileRoundTripLeavesNoTemporaryFile) {

@@ -29,3 +29,11 @@ vellum_test(svg_hatch_tests
         hatch_svg_test.cpp
     DEPS vellum::svg vellum::cairo_ref vellum::image
     LABEL svg)
+
+# Raster images decoded at their drawn size within the document's pixel budget (issue #12).
+find_package(JPEG REQUIRED)
+vellum_test(svg_image_tests
+    SOURCES
+        image_decode_test.cpp
+    DEPS vellum::svg vellum::cairo_ref vellum::image JPEG::JPEG
+    LABEL svg)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vellum/base/result.h"
+#include "vellum/image/decode_options.h"
 #include "vellum/image/pixmap.h"
 
 namespace vellum {
@@ -15,8 +16,13 @@ namespace vellum {
 /// premultiplied RGBA8 pixmap. Errors: kIo when the file cannot be read, kParse when it is not a
 /// valid PNG, kLimit when it is larger than 32768×32768 or 1 GiB decoded.
 Result<Pixmap> read_png(const std::string& path);
-/// Reads a PNG from memory.
-Result<Pixmap> decode_png(std::span<const std::uint8_t> bytes);
+/// Reads a PNG from memory. The size the header (IHDR) declares is checked against the limits
+/// above and options.max_pixels before any pixel is allocated (kLimit); PNG cannot scale while
+/// decoding, so options.min_width/min_height are not used.
+Result<Pixmap> decode_png(std::span<const std::uint8_t> bytes, const DecodeOptions& options = {});
+/// The size a PNG's header declares, without decoding any pixel. Errors as decode_png's
+/// (kParse; kLimit past 32768 a side).
+Result<ImageSize> png_size(std::span<const std::uint8_t> bytes);
 
 /// Writes `pixmap` as 8-bit straight RGBA (PNG is unpremultiplied). `path` "-" writes stdout.
 /// On failure no partial file is left behind.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,6 +22,18 @@ struct Diagnostic {
     std::string message;
 };
 
+/// The output size a document will be rendered at, when the caller knows it before parsing
+/// (the CLI's --width, --height or --zoom; at most one is meant to be set). Raster images are
+/// decoded no larger than they are drawn at that size (JPEG through libjpeg's DCT scaling, by
+/// up to 1/8), so a large photo drawn small costs little memory. The device scale is
+/// width_px / document width, else height_px / document height, else zoom; all unset: 1 (the
+/// document's own size). An infinite zoom means unknown: images decode at full size.
+struct OutputHint {
+    std::optional<double> width_px;
+    std::optional<double> height_px;
+    std::optional<double> zoom;
+};
+
 /// How a document is read.
 struct SvgOptions {
     /// The name used in messages ("FILE:LINE:COL: ..."). Default: "<stdin>".
@@ -35,6 +48,15 @@ struct SvgOptions {
     /// Whether `image` may read files (relative or file: references); data: URIs always
     /// load. The CLI's --no-external turns it off. Default: true.
     bool allow_external = true;
+    /// The output the document will be drawn at, for decoding images at their drawn size.
+    /// Default: unset (the document's size).
+    OutputHint output;
+    /// The most pixels of decoded raster images one document may hold, summed over every image
+    /// it decodes (those inside its SVG images included). Each image's size is read from its
+    /// header and checked against what is left before any pixel is allocated; a JPEG is
+    /// decoded smaller (down to 1/8) to fit, and an image that cannot fit is not rendered, with
+    /// a diagnostic. Default: 2^25 (32 Mpx, 128 MiB of RGBA8).
+    std::uint64_t max_image_pixels = std::uint64_t{1} << 25;
 };
 
 /// A parsed document: the scene and what could not be rendered.
