@@ -293,11 +293,12 @@ class Builder {
             fatal_ = format_pos({1, 1}) + ": the document has more than " +
                      std::to_string(kMaxElements) + " elements (limit)";
         }
+        // The rules first: the expansion count follows references style sheets make.
+        index_rules();
         if (!fatal_) analyze(xmlDocGetRootElement(doc), 0);
         // An SVG image's document is built from as deep as its <image> element (image.h), so
         // build_element's nesting limit bounds the stack across documents too.
         depth_ = detail::image_base_depth();
-        index_rules();
         if (!fatal_) masking_.drop_recursive_links(xmlDocGetRootElement(doc));
         if (!fatal_) paint_servers_.drop_recursive_patterns(xmlDocGetRootElement(doc));
     }
@@ -609,6 +610,9 @@ class Builder {
 
     // ------------------------------------------------------------------ use analysis
 
+    // sheet_references(), computed on first use.
+    std::optional<bool> sheet_references_;
+
     struct UseInfo {
         std::size_t expanded = 0;  // Elements after expansion, saturating past the limit.
         int height = 0;            // The deepest nesting below, `use` expansions included.
@@ -625,6 +629,43 @@ class Builder {
         if (ref.size() < 2 || ref.front() != '#') return nullptr;
         const auto it = ids_.find(std::string(ref.substr(1)));
         return it == ids_.end() ? nullptr : it->second;
+    }
+
+    // Whether a style sheet rule sets clip-path or mask to a url().
+    bool sheet_references() const {
+        for (const detail::CssRule& r : css_rules_) {
+            for (const detail::Declaration& d : r.declarations) {
+                if ((d.name == "clip-path" || d.name == "mask") &&
+                    d.value.find("url(") != std::string::npos) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    // The clipPath and mask elements n references through its clip-path and mask: the
+    // cascaded values, the style sheet matched only when one of its rules sets one of them to
+    // a url() (matching every element costs; most documents have no such rule).
+    std::vector<const xmlNode*> content_references(const xmlNode* n) {
+        std::vector<const xmlNode*> out;
+        if (!is_svg_element(n)) return out;
+        if (!sheet_references_) sheet_references_ = sheet_references();
+        const auto link = [&](std::string_view property, std::string_view element) {
+            const std::optional<std::string> value =
+                *sheet_references_ ? cascaded(n, property) : declared(n, property);
+            if (!value) return;
+            const std::optional<std::string> id = detail::parse_func_iri(*value);
+            if (!id || id->empty()) return;
+            const auto it = ids_.find(*id);
+            if (it != ids_.end() && is_svg_element(it->second) &&
+                element_name(it->second) == element) {
+                out.push_back(it->second);
+            }
+        };
+        link("clip-path", "clipPath");
+        link("mask", "mask");
+        return out;
     }
 
     // Counts every element after `use` expansion and finds reference cycles, before anything
@@ -650,6 +691,15 @@ class Builder {
         if (const xmlNode* target = use_target(n)) {
             add(analyze(target, depth + 1));
         }
+        // Content built again for each element that references it: a clip-path's or mask's
+        // (masking.cpp builds the resource per element; pattern content is built once per
+        // pattern, paint_server.cpp). These references do not make use cycles (masking repairs
+        // and catches its own), so only the size and the depth count.
+        for (const xmlNode* target : content_references(n)) {
+            const UseInfo& content = analyze(target, depth + 1);
+            info.expanded = std::min(info.expanded + content.expanded, kMaxExpandedElements + 1);
+            info.height = std::max(info.height, content.height + 1);
+        }
         for (const xmlNode* c = n->children; c != nullptr && !fatal_; c = c->next) {
             if (is_svg_element(c)) add(analyze(c, depth + 1));
         }
@@ -661,7 +711,7 @@ class Builder {
         if (depth == 0 && info.expanded > kMaxExpandedElements && !fatal_) {
             set_fatal(n, "the document expands to more than " +
                              std::to_string(kMaxExpandedElements) +
-                             " elements through use references (limit)");
+                             " elements through use, clip-path and mask references (limit)");
         }
         UseInfo& slot = use_info_[n];
         slot = info;
@@ -1071,6 +1121,14 @@ class Builder {
 
     void build_children(const xmlNode* parent, const ComputedStyle& parent_style,
                         std::vector<Node>& out) {
+        // Room for a node per child element up front: growing by doubling would hold up to
+        // three times the final vector while it moves (a Node is ~600 bytes; a flat document
+        // of a million shapes peaked 1 GB higher for it).
+        std::size_t elements = 0;
+        for (const xmlNode* c = parent->children; c != nullptr; c = c->next) {
+            if (c->type == XML_ELEMENT_NODE) ++elements;
+        }
+        out.reserve(out.size() + elements);
         for (const xmlNode* c = parent->children; c != nullptr; c = c->next) {
             if (c->type != XML_ELEMENT_NODE) continue;
             if (!is_svg_element(c)) {
@@ -1236,7 +1294,14 @@ class Builder {
         if (!path || !style.visible) return;
         std::optional<Shape> shape = make_shape(std::move(*path), style, fill_allowed);
         if (!shape) return;
-        if (transform.is_identity() && style.opacity >= 1.0f) {
+        float opacity = style.opacity;
+        if (opacity < 1.0f && shape->fill.has_value() != shape->stroke.has_value()) {
+            // With one paint nothing overlaps inside the shape, so its opacity is the paint's:
+            // no layer to render (a full-target one per shape) and no group to hold.
+            (shape->fill ? shape->fill->opacity : shape->stroke->opacity) *= opacity;
+            opacity = 1.0f;
+        }
+        if (transform.is_identity() && opacity >= 1.0f) {
             out.push_back(node_of(n, std::move(*shape)));
             return;
         }
@@ -1244,7 +1309,7 @@ class Builder {
         // composites fill and stroke together, so it is a layer like a group's).
         Group g;
         g.transform = transform;
-        g.opacity = style.opacity;
+        g.opacity = opacity;
         g.children.push_back(node_of(n, std::move(*shape)));
         out.push_back(node_of(n, std::move(g)));
     }

@@ -281,12 +281,33 @@ TEST(SvgDocument, DefaultPaintIsBlackFillNoStroke) {
     EXPECT_FALSE(s->stroke);
 }
 
-TEST(SvgDocument, ShapeOpacityBecomesAGroup) {
-    SvgDocument d = parse_ok(doc("<rect width='10' height='10' opacity='0.5'/>"));
-    ASSERT_EQ(d.scene.root.children.size(), 1u);
-    const Group* g = std::get_if<Group>(&d.scene.root.children[0].item);
+TEST(SvgDocument, ShapeOpacityIsAGroupOnlyWhereItsPaintsOverlap) {
+    // Opacity composites the element as a whole (SVG 2 §13.4): fill and stroke together in a
+    // group; a shape with one paint is that paint at the opacity, without a layer.
+    SvgDocument both =
+        parse_ok(doc("<rect width='10' height='10' opacity='0.5' fill='red' stroke='blue'/>"));
+    ASSERT_EQ(both.scene.root.children.size(), 1u);
+    const Group* g = std::get_if<Group>(&both.scene.root.children[0].item);
     ASSERT_NE(g, nullptr);
     EXPECT_FLOAT_EQ(g->opacity, 0.5f);
+    SvgDocument fill =
+        parse_ok(doc("<rect width='10' height='10' opacity='0.5' "
+                     "fill-opacity='0.5'/>"));
+    ASSERT_EQ(fill.scene.root.children.size(), 1u);
+    const Shape* s = std::get_if<Shape>(&fill.scene.root.children[0].item);
+    ASSERT_NE(s, nullptr);
+    ASSERT_TRUE(s->fill.has_value());
+    EXPECT_FLOAT_EQ(s->fill->opacity, 0.25f);
+    SvgDocument stroke =
+        parse_ok(doc("<line x2='10' stroke='red' opacity='0.5' transform='translate(1 1)'/>"));
+    Transform t;
+    const Shape* line = first_shape(stroke.scene.root, &t);
+    ASSERT_NE(line, nullptr);
+    ASSERT_TRUE(line->stroke.has_value());
+    EXPECT_FLOAT_EQ(line->stroke->opacity, 0.5f);
+    const Group* held = std::get_if<Group>(&stroke.scene.root.children[0].item);
+    ASSERT_NE(held, nullptr);  // the transform's
+    EXPECT_FLOAT_EQ(held->opacity, 1.0f);
 }
 
 TEST(SvgDocument, InvalidTransformIsIgnoredAndTheElementRenders) {
