@@ -10,6 +10,7 @@ vellum_module(svg
         src/masking.cpp
         src/number_parser.cpp
         src/paint_server.cpp
+        src/parse_cost.cpp
         src/path_data.cpp
         src/style.cpp
         src/svg.cpp

@@ -31,6 +31,7 @@
 #include "masking.h"
 #include "number_parser.h"
 #include "paint_server.h"
+#include "parse_cost.h"
 #include "style.h"
 #include "text.h"
 #include "vellum/svg/path_data.h"
@@ -1915,6 +1916,24 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) 
     }
     if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         return make_error(ErrorCode::kLimit, options.filename + ":1:1: document too large");
+    }
+    // Refused from its text before libxml2 builds a tree: the tree and the scene cost about
+    // the same per element and attribute, and would pass the limit (parse_cost.h).
+    if (options.max_parse_bytes > 0.0) {
+        const detail::ParseCost cost = detail::estimate_parse_cost(text, options.max_parse_bytes);
+        if (cost.first_over.line > 0) {
+            const auto mib = [](double bytes) {
+                return std::to_string(std::llround(bytes / 1048576.0));
+            };
+            return make_error(
+                ErrorCode::kLimit,
+                options.filename + ":" + std::to_string(cost.first_over.line) + ":" +
+                    std::to_string(cost.first_over.column) + ": the document would take over " +
+                    mib(cost.bytes) + " MiB to parse and build by this element (" +
+                    std::to_string(cost.elements) + " elements, " +
+                    std::to_string(cost.attributes) + " attributes so far), past the limit of " +
+                    mib(options.max_parse_bytes) + " MiB");
+        }
     }
     std::unique_ptr<xmlParserCtxt, ParserCtxtFree> ctxt(xmlNewParserCtxt());
     if (!ctxt) return make_error(ErrorCode::kLimit, options.filename + ":1:1: out of memory");

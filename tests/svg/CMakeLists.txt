@@ -4,6 +4,7 @@ vellum_test(svg_tests
         structure_test.cpp
         svg_test.cpp
         text_test.cpp
+        early_refusal_test.cpp
     DEPS vellum::svg_internal
     LABEL svg)
 

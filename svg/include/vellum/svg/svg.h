@@ -57,6 +57,11 @@ struct SvgOptions {
     /// decoded smaller (down to 1/8) to fit, and an image that cannot fit is not rendered, with
     /// a diagnostic. Default: 2^25 (32 Mpx, 128 MiB of RGBA8).
     std::uint64_t max_image_pixels = std::uint64_t{1} << 25;
+    /// The most memory parsing may take for the document's tree and scene, estimated from its
+    /// text before anything is built (its start tags and attributes, at a fixed cost each); a
+    /// document over it is an ErrorCode::kLimit error at the element where the estimate
+    /// passes it. 0: no limit. Default: 768 MiB (a flat document of about 330,000 rects).
+    double max_parse_bytes = 768.0 * 1024 * 1024;
 };
 
 /// A parsed document: the scene and what could not be rendered.
