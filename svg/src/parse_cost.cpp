@@ -13,6 +13,20 @@ bool is_name_start(char c) {
            static_cast<unsigned char>(c) >= 0x80;
 }
 
+// Follows quoted values: true when `c` is inside one or opens or closes it (`quote` holds the
+// open quote, 0 outside).
+bool quoted(char c, char& quote) {
+    if (quote != 0) {
+        if (c == quote) quote = 0;
+        return true;
+    }
+    if (c == '"' || c == '\'') {
+        quote = c;
+        return true;
+    }
+    return false;
+}
+
 class Scanner {
   public:
     Scanner(std::string_view text, double limit) : text_(text), limit_(limit) {}
@@ -64,11 +78,8 @@ class Scanner {
         while (i_ < text_.size()) {
             const char c = text_[i_];
             advance();
-            if (quote != 0) {
-                if (c == quote) quote = 0;
-            } else if (c == '"' || c == '\'') {
-                quote = c;
-            } else if (c == '[') {
+            if (quoted(c, quote)) continue;
+            if (c == '[') {
                 ++brackets;
             } else if (c == ']') {
                 --brackets;
@@ -87,11 +98,8 @@ class Scanner {
         while (i_ < text_.size() && !over_) {
             const char c = text_[i_];
             advance();
-            if (quote != 0) {
-                if (c == quote) quote = 0;
-            } else if (c == '"' || c == '\'') {
-                quote = c;
-            } else if (c == '=') {
+            if (quoted(c, quote)) continue;
+            if (c == '=') {
                 ++cost_.attributes;
                 charge(kBytesPerAttribute, at);
             } else if (c == '>' || c == '<') {
