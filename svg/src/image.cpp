@@ -408,8 +408,10 @@ Result<std::shared_ptr<const Pixmap>> decode_raster(const ImageContent& content,
     const std::uint64_t left =
         options.max_image_pixels - std::min(g_decoded_pixels, options.max_image_pixels);
     const auto side = [](double v) {
-        // Past 32768 (the decoders' side limit) every size is full size.
-        return std::isfinite(v) && v > 0.0 ? static_cast<int>(std::ceil(std::min(v, 65536.0))) : 0;
+        // Unknown (infinite or NaN): full size (0). Drawn at nothing (a singular transform):
+        // the smallest. Past 32768 (the decoders' side limit) every size is full size.
+        if (!std::isfinite(v)) return 0;
+        return std::max(1, static_cast<int>(std::ceil(std::min(v, 65536.0))));
     };
     DecodeOptions decode;
     decode.max_pixels = left;

@@ -70,11 +70,13 @@ Result<ImageContent> decode_image(std::span<const std::uint8_t> bytes, std::stri
                                   const SvgOptions& options);
 
 /// Resolves an `href` (a data: URI, or a path relative to options.base_dir when
-/// options.allow_external) and decodes it. Errors say why nothing is drawn. Results are
-/// cached per top-level document (an image instanced a million times through `use` decodes
-/// once), and a document may hold at most 256 SVG images in all, nested ones included (each is
-/// a document parse: `use` of images inside images would otherwise multiply), and the scene
-/// nodes of the SVG images it places add up to at most 1,000,000 (each `use` of one copies it).
+/// options.allow_external) and decodes it (a raster image's header only; its encoded bytes,
+/// at most 256 MiB for the document's raster images in all, wait for place_image). Errors say
+/// why nothing is drawn. Results are cached per top-level document (an image instanced a
+/// million times through `use` loads once), and a document may hold at most 256 SVG images in
+/// all, nested ones included (each is a document parse: `use` of images inside images would
+/// otherwise multiply), and the scene nodes of the SVG images it places add up to at most
+/// 1,000,000 (each `use` of one copies it).
 Result<ImageContent> load_image(std::string_view href, const SvgOptions& options);
 
 /// What an `image` element asks for, its lengths resolved to user units.

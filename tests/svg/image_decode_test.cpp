@@ -148,6 +148,8 @@ TEST(SvgImageDecode, TheDrawnSizeCountsEveryScaleAboveTheImage) {
                         "<image width='640' height='480' href='" + smooth_jpeg_uri() + "'/>")),
         64);
     EXPECT_EQ(image_width(svg(size, "<g transform='scale(4)'>" + image + "</g>")), 256);
+    // Drawn at nothing: the smallest decode.
+    EXPECT_EQ(image_width(svg(size, "<g transform='scale(0)'>" + image + "</g>")), 64);
     EXPECT_EQ(image_width(svg(size, "<image transform='scale(2)' width='64' height='48' href='" +
                                         smooth_jpeg_uri() + "'/>")),
               128);
