@@ -1,4 +1,4 @@
-# Geometry: no dependency on pixels, GL, Cairo, fonts or XML (DESIGN.md §1).
+# Geometry: no dependency on pixels, GL, Cairo, fonts or XML (docs/architecture.md §1).
 vellum_module(vector
     SOURCES
         src/transform.cpp
@@ -6,6 +6,9 @@ vellum_module(vector
         src/path_builder.cpp
         src/flatten.cpp
         src/winding.cpp
+        src/contains.cpp
         src/stroke.cpp
         src/dash.cpp
-    PUBLIC_DEPS glm::glm vellum::base)
+    PUBLIC_DEPS vellum::base
+    # GLM stays private: no public header includes it.
+    PRIVATE_DEPS glm::glm)

@@ -9,8 +9,8 @@ vellum_test(robustness_tests
 # The mutation engine as a program, so the CLI test mutates exactly as the in-process one.
 add_executable(mutate_docs mutate_docs.cpp)
 target_compile_definitions(mutate_docs PRIVATE
-    VELLUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    VELLUM_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures")
+    VELLUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VELLUM_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 vellum_target_defaults(mutate_docs)
 
 find_package(Python3 COMPONENTS Interpreter)
@@ -19,7 +19,7 @@ if(Python3_Interpreter_FOUND)
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_mutation.py
             --vellum $<TARGET_FILE:vellum>
             --mutate-docs $<TARGET_FILE:mutate_docs>
-            --workdir ${CMAKE_BINARY_DIR}/test-out/cli_mutation
+            --workdir ${PROJECT_BINARY_DIR}/test-out/cli_mutation
             --count 200)
     set_tests_properties(cli_mutation PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
@@ -27,9 +27,14 @@ endif()
 # The hostile suite (issue #12, hostile/run_hostile.py): hand-made attacks under a time limit
 # and a memory cap, each a clean error or a render.
 if(Python3_Interpreter_FOUND)
+    set(hostile_flags)
+    if(VELLUM_SANITIZE)
+        set(hostile_flags --sanitized)
+    endif()
     add_test(NAME hostile
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
             --vellum $<TARGET_FILE:vellum>
-            --workdir ${CMAKE_BINARY_DIR}/test-out/hostile)
+            --workdir ${PROJECT_BINARY_DIR}/test-out/hostile
+            ${hostile_flags})
     set_tests_properties(hostile PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
