@@ -63,6 +63,8 @@ int render_document(const DocumentContext& context, Renderers& renderers, const 
     svg_options.fonts = context.fonts;
     svg_options.allow_external = args.allow_external;
     svg_options.resource_dirs = args.resource_dirs;
+    // Images decode no larger than drawn at the requested output size (svg.h, OutputHint).
+    svg_options.output = {args.width_px, args.height_px, args.zoom};
     Result<SvgDocument> doc = [&] {
         std::unique_lock<std::mutex> lock;
         if (context.parse_mutex != nullptr) lock = std::unique_lock(*context.parse_mutex);

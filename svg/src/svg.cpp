@@ -32,6 +32,7 @@
 #include "masking.h"
 #include "number_parser.h"
 #include "paint_server.h"
+#include "parse_cost.h"
 #include "style.h"
 #include "text.h"
 #include "vellum/base/bounded_read.h"
@@ -288,11 +289,12 @@ class Builder {
             fatal_ = format_pos({1, 1}) + ": the document has more than " +
                      std::to_string(kMaxElements) + " elements (limit)";
         }
+        // The sheet first: the expansion count follows references style sheets make.
+        if (!fatal_) match_style_sheet(xmlDocGetRootElement(doc));
         if (!fatal_) analyze(xmlDocGetRootElement(doc), 0);
         // An SVG image's document is built from as deep as its <image> element (image.h), so
         // build_element's nesting limit bounds the stack across documents too.
         depth_ = detail::image_base_depth();
-        if (!fatal_) match_style_sheet(xmlDocGetRootElement(doc));
         if (!fatal_) masking_.drop_recursive_links(xmlDocGetRootElement(doc));
         if (!fatal_) {
             if (const xmlNode* n = paint_servers_.overlong_href_chain(xmlDocGetRootElement(doc))) {
@@ -387,6 +389,9 @@ class Builder {
             root_group.transform = parse_transform_attr(root, *t) * root_group.transform;
         }
         root_group.opacity = style.opacity;
+        // Device pixels per user unit of the root's children, for images (OutputHint).
+        device_scale_ =
+            root_group.transform.max_scale() * detail::output_scale(options_.output, width, height);
         if (conditions_pass(root)) build_children(root, style, root_group.children);
         // clip-path and mask on the root apply in its user space, where the children are.
         masking_.apply(root, style.clip_path, style.mask, Transform(), root_group.children, 0);
@@ -638,6 +643,9 @@ class Builder {
 
     // ------------------------------------------------------------------ use analysis
 
+    // sheet_references(), computed on first use.
+    std::optional<bool> sheet_references_;
+
     struct UseInfo {
         std::size_t expanded = 0;  // Elements after expansion, saturating past the limit.
         int height = 0;            // The deepest nesting below, `use` expansions included.
@@ -654,6 +662,43 @@ class Builder {
         if (ref.size() < 2 || ref.front() != '#') return nullptr;
         const auto it = ids_.find(std::string(ref.substr(1)));
         return it == ids_.end() ? nullptr : it->second;
+    }
+
+    // Whether a style sheet rule sets clip-path or mask to a url().
+    bool sheet_references() const {
+        for (const detail::CssRule& r : css_rules_) {
+            for (const detail::Declaration& d : r.declarations) {
+                if ((d.name == "clip-path" || d.name == "mask") &&
+                    d.value.find("url(") != std::string::npos) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    // The clipPath and mask elements n references through its clip-path and mask: the
+    // cascaded values, the style sheet matched only when one of its rules sets one of them to
+    // a url() (matching every element costs; most documents have no such rule).
+    std::vector<const xmlNode*> content_references(const xmlNode* n) {
+        std::vector<const xmlNode*> out;
+        if (!is_svg_element(n)) return out;
+        if (!sheet_references_) sheet_references_ = sheet_references();
+        const auto link = [&](std::string_view property, std::string_view element) {
+            const std::optional<std::string> value =
+                *sheet_references_ ? cascaded(n, property) : declared(n, property);
+            if (!value) return;
+            const std::optional<std::string> id = detail::parse_func_iri(*value);
+            if (!id || id->empty()) return;
+            const auto it = ids_.find(*id);
+            if (it != ids_.end() && is_svg_element(it->second) &&
+                element_name(it->second) == element) {
+                out.push_back(it->second);
+            }
+        };
+        link("clip-path", "clipPath");
+        link("mask", "mask");
+        return out;
     }
 
     // Counts every element after `use` expansion and finds reference cycles, before anything
@@ -679,6 +724,15 @@ class Builder {
         if (const xmlNode* target = use_target(n)) {
             add(analyze(target, depth + 1));
         }
+        // Content built again for each element that references it: a clip-path's or mask's
+        // (masking.cpp builds the resource per element; pattern content is built once per
+        // pattern, paint_server.cpp). These references do not make use cycles (masking repairs
+        // and catches its own), so only the size and the depth count.
+        for (const xmlNode* target : content_references(n)) {
+            const UseInfo& content = analyze(target, depth + 1);
+            info.expanded = std::min(info.expanded + content.expanded, kMaxExpandedElements + 1);
+            info.height = std::max(info.height, content.height + 1);
+        }
         for (const xmlNode* c = n->children; c != nullptr && !fatal_; c = c->next) {
             if (is_svg_element(c)) add(analyze(c, depth + 1));
         }
@@ -690,7 +744,7 @@ class Builder {
         if (depth == 0 && info.expanded > kMaxExpandedElements && !fatal_) {
             set_fatal(n, "the document expands to more than " +
                              std::to_string(kMaxExpandedElements) +
-                             " elements through use references (limit)");
+                             " elements through use, clip-path and mask references (limit)");
         }
         UseInfo& slot = use_info_[n];
         slot = info;
@@ -1109,6 +1163,14 @@ class Builder {
 
     void build_children(const xmlNode* parent, const ComputedStyle& parent_style,
                         std::vector<Node>& out) {
+        // Room for a node per child element up front: growing by doubling would hold up to
+        // three times the final vector while it moves (a Node is ~600 bytes; a flat document
+        // of a million shapes peaked 1 GB higher for it).
+        std::size_t elements = 0;
+        for (const xmlNode* c = parent->children; c != nullptr; c = c->next) {
+            if (c->type == XML_ELEMENT_NODE) ++elements;
+        }
+        out.reserve(out.size() + elements);
         for (const xmlNode* c = parent->children; c != nullptr; c = c->next) {
             if (c->type != XML_ELEMENT_NODE) continue;
             if (!is_svg_element(c)) {
@@ -1173,6 +1235,7 @@ class Builder {
         if (const std::optional<std::string> t = attribute(n, "transform")) {
             transform = parse_transform_attr(n, *t);
         }
+        const ScaleScope scaled(device_scale_, transform.max_scale());
 
         if (name == "g" || name == "a" || name == "switch") {
             // A link renders as a group (SVG 2 §16.3); a switch as a group of its first child
@@ -1273,7 +1336,14 @@ class Builder {
         if (!path || !style.visible) return;
         std::optional<Shape> shape = make_shape(std::move(*path), style, fill_allowed);
         if (!shape) return;
-        if (transform.is_identity() && style.opacity >= 1.0f) {
+        float opacity = style.opacity;
+        if (opacity < 1.0f && shape->fill.has_value() != shape->stroke.has_value()) {
+            // With one paint nothing overlaps inside the shape, so its opacity is the paint's:
+            // no layer to render (a full-target one per shape) and no group to hold.
+            (shape->fill ? shape->fill->opacity : shape->stroke->opacity) *= opacity;
+            opacity = 1.0f;
+        }
+        if (transform.is_identity() && opacity >= 1.0f) {
             out.push_back(node_of(n, std::move(*shape)));
             return;
         }
@@ -1281,7 +1351,7 @@ class Builder {
         // composites fill and stroke together, so it is a layer like a group's).
         Group g;
         g.transform = transform;
-        g.opacity = style.opacity;
+        g.opacity = opacity;
         g.children.push_back(node_of(n, std::move(*shape)));
         out.push_back(node_of(n, std::move(g)));
     }
@@ -1383,8 +1453,10 @@ class Builder {
         }
         place.filter = style.image_filter;
         place.source = source_of(n);
+        place.device_scale = device_scale_;
         std::optional<Node> node = detail::place_image(
-            *content, place, [&](std::string message) { warn(n, "preserveAspectRatio", message); });
+            *content, place, options_,
+            [&](std::string_view attr, std::string message) { warn(n, attr, std::move(message)); });
         if (!node) return;
         Group g;
         g.transform = transform;
@@ -1401,9 +1473,10 @@ class Builder {
         // SVG 2 §8.2: a zero width or height disables rendering (negative is an error).
         if (!(w > 0.0) || !(h > 0.0)) return;
         const std::optional<ViewBox> vb = parse_view_box(content);
+        const Transform view = vb ? view_box_transform(*vb, content, w, h) : Transform();
         Group g;
-        g.transform = transform * Transform::translate(x, y);
-        if (vb) g.transform = g.transform * view_box_transform(*vb, content, w, h);
+        g.transform = transform * Transform::translate(x, y) * view;
+        const ScaleScope scaled(device_scale_, view.max_scale());
         g.opacity = style.opacity;
         if (!style.overflow_visible) {
             // The viewport clips (SVG 2 §8.2, overflow hidden): its rectangle, given in the
@@ -1467,10 +1540,13 @@ class Builder {
             const double w = size("width", LengthAxis::kX, context_.viewport_width);
             const double h = size("height", LengthAxis::kY, context_.viewport_height);
             Transform t = transform * Transform::translate(x, y);
+            double target_scale = 1.0;  // The target's own transform (its content's scale).
             if (target_name == "svg") {
                 // As a nested svg: its transform, then its x/y.
                 if (const std::optional<std::string> st = attribute(target, "transform")) {
-                    t = t * parse_transform_attr(target, *st);
+                    const Transform own = parse_transform_attr(target, *st);
+                    t = t * own;
+                    target_scale = own.max_scale();
                 }
                 t = t * Transform::translate(length_attr(target, "x", LengthAxis::kX, 0.0),
                                              length_attr(target, "y", LengthAxis::kY, 0.0));
@@ -1482,6 +1558,7 @@ class Builder {
             Group g;
             g.transform = t;
             g.opacity = style.opacity;
+            const ScaleScope scaled(device_scale_, target_scale);
             build_viewport(n, target, target_style, Transform(), 0.0, 0.0, w, h, g.children);
             out.push_back(node_of(n, std::move(g)));
             return;
@@ -1747,8 +1824,10 @@ class Builder {
             return detail::parse_func_iri(*v).value_or(std::string());
         }
         void build_resource_children(const xmlNode* resource, bool clip,
+                                     const Transform& content_transform,
                                      std::vector<Node>& out) override {
             const ComputedStyle style = b.style_chain(resource);
+            const ScaleScope scaled(b.device_scale_, content_transform.max_scale());
             const bool saved = b.clip_mode_;
             b.clip_mode_ = clip;
             b.build_children(resource, style, out);
@@ -1823,6 +1902,8 @@ class Builder {
             const ComputedStyle style = b.style_chain(pattern);
             const bool saved_clip = b.clip_mode_;
             const std::optional<Rect> saved_box = b.paint_box_;
+            // Tiles are drawn at a scale known only when rendering: images at full size.
+            const ScaleScope unknown(b.device_scale_, std::numeric_limits<double>::infinity());
             b.clip_mode_ = false;
             b.paint_box_.reset();
             b.build_children(pattern, style, out);
@@ -1835,6 +1916,25 @@ class Builder {
         }
     };
     PaintHostImpl paint_host_{*this};
+    // Device pixels per user unit where the element being built is drawn: an upper bound, the
+    // product of the scales of the transforms above it and of the output (SvgOptions::output),
+    // so that images decode no larger than drawn (image.h, ImagePlacement::device_scale).
+    // Infinity where it is not known until rendering (pattern tiles).
+    double device_scale_ = std::numeric_limits<double>::infinity();
+    // Multiplies device_scale_ by a factor for its lifetime.
+    class ScaleScope {
+      public:
+        ScaleScope(double& scale, double factor) : scale_(scale), saved_(scale) {
+            scale_ = std::isfinite(factor) ? scale_ * factor : factor;
+        }
+        ~ScaleScope() { scale_ = saved_; }
+        ScaleScope(const ScaleScope&) = delete;
+        ScaleScope& operator=(const ScaleScope&) = delete;
+
+      private:
+        double& scale_;
+        double saved_;
+    };
     detail::PaintServers paint_servers_{paint_host_};
     // A text element's bounding box while its runs are made (objectBoundingBox paint units
     // refer to the whole element, SVG 2 §8.10).
@@ -1850,6 +1950,24 @@ Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options) 
     }
     if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         return make_error(ErrorCode::kLimit, options.filename + ":1:1: document too large");
+    }
+    // Refused from its text before libxml2 builds a tree: the tree and the scene cost about
+    // the same per element and attribute, and would pass the limit (parse_cost.h).
+    if (options.max_parse_bytes > 0.0) {
+        const detail::ParseCost cost = detail::estimate_parse_cost(text, options.max_parse_bytes);
+        if (cost.first_over.line > 0) {
+            const auto mib = [](double bytes) {
+                return std::to_string(std::llround(bytes / 1048576.0));
+            };
+            return make_error(
+                ErrorCode::kLimit,
+                options.filename + ":" + std::to_string(cost.first_over.line) + ":" +
+                    std::to_string(cost.first_over.column) + ": the document would take over " +
+                    mib(cost.bytes) + " MiB to parse and build by this element (" +
+                    std::to_string(cost.elements) + " elements, " +
+                    std::to_string(cost.attributes) + " attributes so far), past the limit of " +
+                    mib(options.max_parse_bytes) + " MiB");
+        }
     }
     // The markup pre-scan bounds what libxml2 would spend super-linear time on (attributes
     // and namespaces per element, DTD defaults), before it reads a byte, and gives the start

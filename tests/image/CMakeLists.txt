@@ -1,3 +1,4 @@
+find_package(JPEG REQUIRED)
 vellum_test(image_tests
     SOURCES
         png_test.cpp
@@ -5,5 +6,5 @@ vellum_test(image_tests
         jpeg_test.cpp
         halftone_test.cpp
         output_path_test.cpp
-    DEPS vellum::image PNG::PNG
+    DEPS vellum::image PNG::PNG JPEG::JPEG
     LABEL image)

@@ -7,6 +7,7 @@ vellum_test(svg_tests
         structure_test.cpp
         svg_test.cpp
         text_test.cpp
+        early_refusal_test.cpp
     DEPS vellum::svg_internal
     LABEL svg)
 
@@ -32,4 +33,12 @@ vellum_test(svg_hatch_tests
     SOURCES
         hatch_svg_test.cpp
     DEPS vellum::svg vellum::cairo_ref vellum::image
+    LABEL svg)
+
+# Raster images decoded at their drawn size within the document's pixel budget (issue #12).
+find_package(JPEG REQUIRED)
+vellum_test(svg_image_tests
+    SOURCES
+        image_decode_test.cpp
+    DEPS vellum::svg vellum::cairo_ref vellum::image JPEG::JPEG
     LABEL svg)
