@@ -514,6 +514,67 @@ struct Builder {
         return sign != 0 && x_flips <= 2 && y_flips <= 2;
     }
 
+    // The cover of a path's atlas coverage (`coverage`: its rectangle's rows, `stride` bytes
+    // apart): quads over the runs of non-empty 4 × 4 pixel blocks of each 4-row band, bands and
+    // blocks on the device's 4-pixel grid. llvmpipe shades whole 4 × 4 blocks, so a band off
+    // that grid shades two block rows for one, and every block a quad touches costs a shader
+    // call even when its coverage is zero: the empty inside of a stroked loop or a ring is
+    // skipped (a bounding band of each 4 rows shaded those too). Runs are joined across gaps of
+    // up to kGap blocks: a quad fewer costs llvmpipe more than a few empty blocks shaded.
+    void cover_blocks(std::vector<Vertex>& cover, const PixelRect& rect,
+                      const std::uint8_t* coverage, std::size_t stride, Mode mode,
+                      const PremulColor& color) {
+        constexpr int kBand = 4;
+        constexpr int kGap = 1;
+        std::vector<std::uint8_t>& columns = plan.scratch_columns;
+        for (int top = rect.y0 & ~(kBand - 1); top < rect.y1; top += kBand) {
+            const int r0 = std::max(top, rect.y0) - rect.y0;
+            const int r1 = std::min(top + kBand, rect.y1) - rect.y0;
+            int lo = rect.x1 - rect.x0, hi = 0;
+            for (int k = r0; k < r1; ++k) {
+                const auto [a, b] = plan.scratch_spans[static_cast<std::size_t>(k)];
+                if (a < b) {
+                    lo = std::min(lo, a);
+                    hi = std::max(hi, b);
+                }
+            }
+            if (lo >= hi) continue;
+            // Block b spans device columns [4b, 4b + 4); the non-empty ones of the band.
+            const int b0 = (rect.x0 + lo) >> 2;
+            const int b1 = (rect.x0 + hi - 1) >> 2;
+            columns.assign(static_cast<std::size_t>(hi - lo), 0);
+            for (int k = r0; k < r1; ++k) {
+                const std::uint8_t* row = coverage + static_cast<std::size_t>(k) * stride;
+                for (int i = lo; i < hi; ++i) columns[static_cast<std::size_t>(i - lo)] |= row[i];
+            }
+            const auto occupied = [&](int block) {
+                const int c0 = std::max(4 * block, rect.x0 + lo) - rect.x0 - lo;
+                const int c1 = std::min(4 * block + 4, rect.x0 + hi) - rect.x0 - lo;
+                for (int c = c0; c < c1; ++c) {
+                    if (columns[static_cast<std::size_t>(c)] != 0) return true;
+                }
+                return false;
+            };
+            int block = b0;
+            while (block <= b1) {
+                if (!occupied(block)) {
+                    ++block;
+                    continue;
+                }
+                const int start = block;
+                int end = block + 1;  // one past the last used block of the run
+                for (int k = end; k <= b1 && k <= end + kGap; ++k) {
+                    if (occupied(k)) end = k + 1;
+                }
+                block = end;
+                quad(cover,
+                     PixelRect{std::max(4 * start, rect.x0 + lo), rect.y0 + r0,
+                               std::min(4 * end, rect.x0 + hi), rect.y0 + r1},
+                     mode, color);
+            }
+        }
+    }
+
     // `painted`: `color` is a paint reference (gl_paint.h's PaintRef), drawn with the painted
     // twins of the cover modes.
     void add_flat(FillRule rule, const PremulColor& color, bool painted = false) {
@@ -575,25 +636,7 @@ struct Builder {
                 std::vector<Vertex>& cover = batch(index).cover;
                 const std::size_t first = cover.size();
                 const Mode mode = paint_mode(Mode::kAtlasCoverage, painted);
-                // Cover bands of 4 rows, each only as wide as its non-zero columns: strokes
-                // and curvy fills leave most of their rectangle empty, and every covered
-                // fragment costs a texel fetch and a blend.
-                constexpr int kBand = 4;
-                for (int r = 0; r < h; r += kBand) {
-                    int lo = w, hi = 0;
-                    for (int k = r; k < std::min(h, r + kBand); ++k) {
-                        const auto [a, b] = plan.scratch_spans[static_cast<std::size_t>(k)];
-                        if (a < b) {
-                            lo = std::min(lo, a);
-                            hi = std::max(hi, b);
-                        }
-                    }
-                    if (lo >= hi) continue;
-                    quad(cover,
-                         PixelRect{rect.x0 + lo, rect.y0 + r, rect.x0 + hi,
-                                   rect.y0 + std::min(h, r + kBand)},
-                         mode, color);
-                }
+                cover_blocks(cover, rect, dst, static_cast<std::size_t>(p.width), mode, color);
                 for (std::size_t i = first; i < cover.size(); ++i) {
                     cover[i].ax = static_cast<float>(ax - rect.x0);
                     cover[i].ay = static_cast<float>(ay - rect.y0);

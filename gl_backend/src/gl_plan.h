@@ -147,6 +147,8 @@ struct Plan {
     FlatPath scratch_flat;
     CoverageScratch scratch_coverage;
     std::vector<std::pair<int, int>> scratch_spans;
+    /// A band's columns of coverage OR'ed over its rows (gl_plan.cpp cover_blocks); scratch.
+    std::vector<std::uint8_t> scratch_columns;
     /// Atlas text's 4 × 4 blocks in use (gl_plan.cpp); scratch reused between frames.
     std::vector<std::uint8_t> scratch_blocks;
     /// Atlas text's glyph quads of the run being planned; scratch reused between frames.
