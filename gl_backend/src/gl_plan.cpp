@@ -29,6 +29,12 @@ namespace {
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool empty() const { return x1 <= x0 || y1 <= y0; }
+    // The smallest rectangle holding both (either may be empty).
+    PixelRect joined(const PixelRect& o) const {
+        if (empty()) return o;
+        if (o.empty()) return *this;
+        return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+    }
 };
 
 // The pixels a path can touch: its bounds plus one pixel of AA fringe (a partly covered pixel
@@ -252,6 +258,9 @@ struct Builder {
     FlatPath& flat;                     // reused between paths
     std::vector<Point> clip_a, clip_b;  // clip_to_guard's scratch
     int depth = 0;
+    // Per layer depth, the pixels drawn into that layer so far (every draw goes through mark):
+    // a layer's composite, and a mask applied to it, cover only these, not the whole target.
+    std::vector<PixelRect> content{PixelRect{}};
 
     Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
         : options(o),
@@ -261,6 +270,22 @@ struct Builder {
           grid(o.width_px, o.height_px),
           batches(p.scratch),
           flat(p.scratch_flat) {}
+
+    // Records that `r` is drawn in batch `index` (the grid) and into the open layer.
+    void mark(const PixelRect& r, int index, bool uses_mask) {
+        grid.mark(r, index, uses_mask);
+        PixelRect& c = content[static_cast<std::size_t>(depth)];
+        c = c.joined(r);
+    }
+
+    // Opens a layer one deeper, empty.
+    void push_layer() {
+        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
+        ++depth;
+        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        content.resize(static_cast<std::size_t>(depth) + 1);
+        content[static_cast<std::size_t>(depth)] = PixelRect{};
+    }
 
     bool analytic() const { return options.antialias == Antialias::kAnalytic; }
 
@@ -594,7 +619,7 @@ struct Builder {
                 const int index = std::max(1, any);
                 footprint(batch(index).cover, (*tri)[0], (*tri)[1], (*tri)[2],
                           paint_mode(Mode::kDirectTriangle, painted), color);
-                grid.mark(rect, index, false);
+                mark(rect, index, false);
                 return;
             }
         }
@@ -641,7 +666,7 @@ struct Builder {
                     cover[i].ax = static_cast<float>(ax - rect.x0);
                     cover[i].ay = static_cast<float>(ay - rect.y0);
                 }
-                grid.mark(rect, index, false);
+                mark(rect, index, false);
                 return;
             }
             // Its mask must not overlap another mask of the batch, and it must draw after
@@ -656,7 +681,7 @@ struct Builder {
                  paint_mode(rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd,
                             painted),
                  color);
-            grid.mark(rect, index, true);
+            mark(rect, index, true);
             return;
         }
         if (is_convex()) {
@@ -671,7 +696,7 @@ struct Builder {
                     cover.push_back(vertex(v, paint_mode(Mode::kSolid, painted), color));
                 }
             }
-            grid.mark(rect, index, false);
+            mark(rect, index, false);
             return;
         }
         // Stencil modes: members of a batch never overlap, so their stencil writes and covers
@@ -683,7 +708,7 @@ struct Builder {
             for (Point v : {pivot, p, q}) fan.push_back(vertex(v, Mode::kSolid, color));
         });
         quad(b.cover_stencil, rect, paint_mode(Mode::kSolid, painted), color);
-        grid.mark(rect, index, false);
+        mark(rect, index, false);
     }
 
     static PremulColor paint_color(const Paint& paint, float opacity) {
@@ -847,7 +872,7 @@ struct Builder {
                 cover[i].ay = static_cast<float>(q.atlas_dy);
                 cover[i].bx = q.frac_y;
             }
-            grid.mark(r, index, false);
+            mark(r, index, false);
             glyph_quads = true;
         }
     }
@@ -1038,7 +1063,7 @@ struct Builder {
         const std::size_t first = cover.size();
         // Spans of used blocks, joined across gaps of up to kGap blocks: a quad fewer costs
         // llvmpipe more than a few empty blocks shaded (the gaps between words).
-        constexpr int kGap = 2;
+        constexpr int kGap = 1;
         for (int by = 0; by < strip.bands; ++by) {
             const int top = std::max(b.y0, strip.band_y + TextStrip::kRows * by);
             const int bottom = std::min(b.y1, strip.band_y + TextStrip::kRows * (by + 1));
@@ -1065,7 +1090,7 @@ struct Builder {
             cover[i].ax = static_cast<float>(strip.ax);
             cover[i].ay = static_cast<float>(strip.ay - strip.y0);
         }
-        grid.mark(b, index, false);
+        mark(b, index, false);
     }
 
     // A group: inline when it needs no layer, else rendered into the next layer of the stack
@@ -1078,38 +1103,38 @@ struct Builder {
         }
         if (!(group.opacity > 0.0f)) return;  // an invisible layer draws nothing
         flush_segment();
-        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
-        ++depth;
-        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        push_layer();
         add_children(group, xf);
         flush_segment();
         // Clip, then mask (scene.h): each content into the layer above, multiplied in.
         for (const Mask* mask : {group.clip.get(), group.mask.get()}) {
             if (mask != nullptr) add_mask(*mask, xf);
         }
+        const PixelRect drawn = content[static_cast<std::size_t>(depth)];
         --depth;
+        // Outside what the layer's content drew it is transparent: composite only that part.
         std::vector<Vertex> q;
-        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, Mode::kComposite,
-             PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
+        quad(q, drawn, Mode::kComposite, PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
         plan.steps.push_back(Step{Step::Kind::kPopLayer, {}, append(q)});
         plan.modes |= 1u << static_cast<unsigned>(Mode::kComposite);
+        PixelRect& parent_content = content[static_cast<std::size_t>(depth)];
+        parent_content = parent_content.joined(drawn);
     }
 
     // One clip or mask of the layer at `depth`: its content rendered into the next layer and
     // multiplied into this one (kApplyMask). Null content masks everything out: an empty
     // layer multiplies by zero.
     void add_mask(const Mask& mask, const Transform& xf) {
-        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
-        ++depth;
-        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        push_layer();
         if (mask.content != nullptr) add_group(*mask.content, xf);
         flush_segment();
         --depth;
         const Mode mode =
             mask.kind == Mask::Kind::kLuminance ? Mode::kMaskLuminance : Mode::kMaskAlpha;
+        // The masked layer is transparent outside its content, where multiplying changes
+        // nothing: the quad covers that content only.
         std::vector<Vertex> q;
-        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, mode,
-             PremulColor{0, 0, 0, 1});
+        quad(q, content[static_cast<std::size_t>(depth)], mode, PremulColor{0, 0, 0, 1});
         plan.steps.push_back(Step{Step::Kind::kApplyMask, {}, append(q)});
         plan.modes |= 1u << static_cast<unsigned>(mode);
     }
