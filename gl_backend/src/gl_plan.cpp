@@ -540,17 +540,19 @@ struct Builder {
     }
 
     // The cover of a path's atlas coverage (`coverage`: its rectangle's rows, `stride` bytes
-    // apart): quads over the runs of non-empty 4 × 4 pixel blocks of each 4-row band, bands and
-    // blocks on the device's 4-pixel grid. llvmpipe shades whole 4 × 4 blocks, so a band off
-    // that grid shades two block rows for one, and every block a quad touches costs a shader
+    // apart): quads over the runs of non-empty 4-pixel block columns of each kBand-row band,
+    // bands and blocks on the device's 4-pixel grid. llvmpipe shades whole 4 × 4 blocks, so a
+    // band off that grid shades a block row more, and every block a quad touches costs a shader
     // call even when its coverage is zero: the empty inside of a stroked loop or a ring is
-    // skipped (a bounding band of each 4 rows shaded those too). Runs are joined across gaps of
-    // up to kGap blocks: a quad fewer costs llvmpipe more than a few empty blocks shaded.
+    // skipped. Bands of 16 rows, not 4: each quad is two triangles llvmpipe sets up and bins on
+    // the main thread, and the blocks on their shared diagonal are shaded twice (cubics2k,
+    // callgrind: 4 rows 2.61 G instructions, 8 rows 2.20 G, 16 rows 2.13 G). Runs are joined
+    // across gaps of up to kGap blocks: a quad fewer costs more than a few empty blocks shaded.
     void cover_blocks(std::vector<Vertex>& cover, const PixelRect& rect,
                       const std::uint8_t* coverage, std::size_t stride, Mode mode,
                       const PremulColor& color) {
-        constexpr int kBand = 4;
-        constexpr int kGap = 1;
+        constexpr int kBand = 16;
+        constexpr int kGap = 2;
         std::vector<std::uint8_t>& columns = plan.scratch_columns;
         for (int top = rect.y0 & ~(kBand - 1); top < rect.y1; top += kBand) {
             const int r0 = std::max(top, rect.y0) - rect.y0;
@@ -1063,7 +1065,7 @@ struct Builder {
         const std::size_t first = cover.size();
         // Spans of used blocks, joined across gaps of up to kGap blocks: a quad fewer costs
         // llvmpipe more than a few empty blocks shaded (the gaps between words).
-        constexpr int kGap = 1;
+        constexpr int kGap = 2;
         for (int by = 0; by < strip.bands; ++by) {
             const int top = std::max(b.y0, strip.band_y + TextStrip::kRows * by);
             const int bottom = std::min(b.y1, strip.band_y + TextStrip::kRows * (by + 1));
