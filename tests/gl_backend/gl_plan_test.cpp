@@ -230,6 +230,85 @@ TEST(BuildPlan, LayersBracketTheirChildren) {
     EXPECT_EQ(plan.steps[5].kind, Step::Kind::kPopLayer);
 }
 
+// The pixel rectangles of the quads (six vertices each) of `r`.
+std::vector<Rect> quad_rects(const Plan& plan, Range r) {
+    std::vector<Rect> out;
+    for (std::uint32_t q = r.first; q + 6 <= r.first + r.count; q += 6) {
+        Rect box;
+        for (std::uint32_t k = q; k < q + 6; ++k) {
+            box = box.joined(Point{plan.vertices[k].x, plan.vertices[k].y});
+        }
+        out.push_back(box);
+    }
+    return out;
+}
+
+bool in_any(const std::vector<Rect>& rects, float x, float y) {
+    return std::any_of(rects.begin(), rects.end(), [&](const Rect& b) {
+        return x >= b.left && x < b.right && y >= b.top && y < b.bottom;
+    });
+}
+
+// Issue #13: a cover shades the pixels the path covers, not its bounding box: every pixel of a
+// ring is under a cover quad, the middle of its hole under none.
+TEST(BuildPlan, CpuMaskCoversSkipTheInsideOfARing) {
+    Canvas canvas(256, 256);
+    canvas.fill(*PathBuilder()
+                     .add_ellipse({128, 128}, {100, 100})
+                     .add_ellipse({128, 128}, {80, 80})
+                     .finish(),
+                SolidPaint{}, FillRule::kEvenOdd);
+    Plan plan;
+    PlanConfig config;
+    config.cpu_mask = true;
+    build_plan(canvas.finish(), options_for(Antialias::kAnalytic), plan, config);
+    ASSERT_EQ(batch_count(plan), 1);
+    const std::vector<Rect> quads = quad_rects(plan, plan.steps[0].batch.cover);
+    ASSERT_FALSE(quads.empty());
+    for (int y = 0; y < 256; ++y) {
+        for (int x = 0; x < 256; ++x) {
+            const float cx = static_cast<float>(x) + 0.5f, cy = static_cast<float>(y) + 0.5f;
+            const float d = std::hypot(cx - 128.0f, cy - 128.0f);
+            if (d > 81.0f && d < 99.0f) {
+                EXPECT_TRUE(in_any(quads, cx, cy)) << x << ", " << y << " is in the ring";
+            }
+            if (d < 40.0f) {
+                EXPECT_FALSE(in_any(quads, cx, cy)) << x << ", " << y << " is in the hole";
+            }
+        }
+    }
+}
+
+// Issue #13: a layer is composited over what its content drew, not over the whole target.
+TEST(BuildPlan, ALayerCompositesOnlyItsContent) {
+    Canvas canvas(256, 256);
+    canvas.save_layer(0.5f);
+    canvas.fill(rect_path(10, 10, 10, 10), SolidPaint{});
+    canvas.fill(rect_path(40, 30, 10, 10), SolidPaint{});
+    canvas.restore();
+    const Scene scene = canvas.finish();
+    for (Antialias aa : {Antialias::kAnalytic, Antialias::kMsaa}) {
+        Plan plan;
+        build_plan(scene, options_for(aa), plan);
+        const auto pop = std::find_if(plan.steps.begin(), plan.steps.end(), [](const Step& s) {
+            return s.kind == Step::Kind::kPopLayer;
+        });
+        ASSERT_NE(pop, plan.steps.end());
+        const std::vector<Rect> quads = quad_rects(plan, pop->composite);
+        ASSERT_EQ(quads.size(), 1u);
+        const Rect& q = quads[0];
+        // Both rectangles, and at most their pixel fringe more.
+        EXPECT_LE(q.left, 10.0f);
+        EXPECT_LE(q.top, 10.0f);
+        EXPECT_GE(q.right, 50.0f);
+        EXPECT_GE(q.bottom, 40.0f);
+        EXPECT_GE(q.left, 8.0f);
+        EXPECT_GE(q.top, 8.0f);
+        EXPECT_LE(q.right, 52.0f);
+        EXPECT_LE(q.bottom, 42.0f);
+    }
+}
+
 FlatPath flat_polygon(std::initializer_list<Point> pts) {
     FlatPath f;
     for (Point p : pts) {
