@@ -92,8 +92,10 @@ struct Step {
     /// below by it (its `composite` quad is kMaskAlpha or kMaskLuminance).
     enum class Kind : std::uint8_t { kBatch, kPushLayer, kPopLayer, kApplyMask };
     Kind kind = Kind::kBatch;
-    Batch batch;      ///< kBatch.
-    Range composite;  ///< kPopLayer, kApplyMask: the full-target composite quad.
+    Batch batch;  ///< kBatch.
+    /// kPopLayer, kApplyMask: the composite quad, over the rectangle drawn into the layer it
+    /// composites (kPopLayer) or masks (kApplyMask); that layer is transparent elsewhere.
+    Range composite;
 };
 
 /// Geometry of one batch while it is being collected (planner scratch, kept between frames so
