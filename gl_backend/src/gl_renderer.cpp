@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -111,6 +112,11 @@ constexpr StencilSetting kStencilSettings[] = {
     {GL_NOTEQUAL, 0x7F, GL_ZERO, GL_ZERO, 0x7F},
 };
 
+// The modes drawn by composite steps (kPopLayer, kApplyMask), never inside a batch.
+constexpr std::uint32_t kCompositeModes = (1u << static_cast<unsigned>(gl::Mode::kComposite)) |
+                                          (1u << static_cast<unsigned>(gl::Mode::kMaskAlpha)) |
+                                          (1u << static_cast<unsigned>(gl::Mode::kMaskLuminance));
+
 // kMultiply: dst × src.a on every channel, how a clip or mask layer is applied (kMaskAlpha).
 enum class Blend : std::uint8_t { kOff, kAdd, kPremul, kMultiply };
 
@@ -201,7 +207,8 @@ struct GlRenderer::Impl {
     };
     Object vertex_shader;
     Object paint_vertex_shader;  // with the paint record copy (gl_paint_shader.h)
-    std::vector<Program> programs;
+    // A deque: pointers to its programs stay valid as more are compiled mid-frame.
+    std::deque<Program> programs;
     Object vao, vbo;
     int max_samples = 1;
     int max_size = 0;
@@ -372,6 +379,28 @@ struct GlRenderer::Impl {
         api.DrawArrays(GL_TRIANGLES, static_cast<GLint>(r.first), static_cast<GLsizei>(r.count));
     }
 
+    // A composite or mask multiply quad with the program of its mode alone, then the frame's
+    // program again.
+    Status draw_composite(const gl::Plan& chunk, const gl::Range& r, int w, int h) {
+        if (r.empty()) return Ok{};
+        const auto mode = static_cast<unsigned>(chunk.vertices[r.first].mode);
+        auto program = program_for(1u << mode);
+        if (!program) return program.error();
+        api.UseProgram((*program)->program.id());
+        api.Uniform2f((*program)->size_location, static_cast<float>(w), static_cast<float>(h));
+        draw(r);
+        use_frame_program(w, h);
+        return Ok{};
+    }
+
+    // The batches' program, when the frame has one yet (a chunk of composites alone needs
+    // none).
+    void use_frame_program(int w, int h) const {
+        if (frame_program == nullptr) return;
+        api.UseProgram(frame_program->program.id());
+        api.Uniform2f(frame_program->size_location, static_cast<float>(w), static_cast<float>(h));
+    }
+
     void clear_target(StateCache& state, const Target& t, const PremulColor& c) {
         state.framebuffer(t.fbo.id());
         state.color_write(true);
@@ -462,11 +491,15 @@ struct GlRenderer::Impl {
             !s) {
             return s;
         }
-        // A program covering every mode so far: a later chunk with a new mode gets the union,
-        // so a frame compiles at most a couple of programs.
+        // A program covering every batch mode so far: a later chunk with a new mode gets the
+        // union, so a frame compiles at most a couple of programs. Composites and mask
+        // multiplies are draws of their own, each with a program of its one mode: llvmpipe runs
+        // every mode of a program on each fragment, so a layer's composite would pay for the
+        // paints, and every cover for the layer fetch.
+        const std::uint32_t batch_modes = chunk.modes & ~kCompositeModes;
         const std::uint32_t have = frame_program != nullptr ? frame_program->modes : 0u;
-        if ((chunk.modes & ~have) != 0 || frame_program == nullptr) {
-            auto program = program_for(have | chunk.modes);
+        if ((batch_modes & ~have) != 0) {
+            auto program = program_for(have | batch_modes);
             if (!program) return program.error();
             frame_program = *program;
         }
@@ -476,11 +509,10 @@ struct GlRenderer::Impl {
         api.BufferData(GL_ARRAY_BUFFER,
                        static_cast<GLsizeiptr>(chunk.vertices.size() * sizeof(gl::Vertex)),
                        chunk.vertices.data(), GL_STREAM_DRAW);
-        api.UseProgram(frame_program->program.id());
         if (gl::uses_paint(chunk.modes)) {
             if (Status s = paint_textures.bind(api, chunk.paints, max_size); !s) return s;
         }
-        api.Uniform2f(frame_program->size_location, static_cast<float>(w), static_cast<float>(h));
+        use_frame_program(w, h);
         api.Viewport(0, 0, w, h);
         api.Disable(GL_DEPTH_TEST);
         api.Disable(GL_CULL_FACE);
@@ -508,7 +540,7 @@ struct GlRenderer::Impl {
                     state.color_write(true);
                     state.blend(Blend::kPremul);
                     state.texture(1, layer.texture.id());
-                    draw(step.composite);
+                    if (Status s = draw_composite(chunk, step.composite, w, h); !s) return s;
                     state.texture(1, 0);  // the layer is drawn into again later
                     break;
                 }
@@ -523,7 +555,7 @@ struct GlRenderer::Impl {
                     state.color_write(true);
                     state.blend(Blend::kMultiply);
                     state.texture(1, mask.texture.id());
-                    draw(step.composite);
+                    if (Status s = draw_composite(chunk, step.composite, w, h); !s) return s;
                     state.texture(1, 0);
                     break;
                 }
