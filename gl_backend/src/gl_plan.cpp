@@ -29,6 +29,12 @@ namespace {
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     bool empty() const { return x1 <= x0 || y1 <= y0; }
+    // The smallest rectangle holding both (either may be empty).
+    PixelRect joined(const PixelRect& o) const {
+        if (empty()) return o;
+        if (o.empty()) return *this;
+        return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+    }
 };
 
 // The pixels a path can touch: its bounds plus one pixel of AA fringe (a partly covered pixel
@@ -252,6 +258,9 @@ struct Builder {
     FlatPath& flat;                     // reused between paths
     std::vector<Point> clip_a, clip_b;  // clip_to_guard's scratch
     int depth = 0;
+    // Per layer depth, the pixels drawn into that layer so far (every draw goes through mark):
+    // a layer's composite, and a mask applied to it, cover only these, not the whole target.
+    std::vector<PixelRect> content{PixelRect{}};
 
     Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
         : options(o),
@@ -261,6 +270,22 @@ struct Builder {
           grid(o.width_px, o.height_px),
           batches(p.scratch),
           flat(p.scratch_flat) {}
+
+    // Records that `r` is drawn in batch `index` (the grid) and into the open layer.
+    void mark(const PixelRect& r, int index, bool uses_mask) {
+        grid.mark(r, index, uses_mask);
+        PixelRect& c = content[static_cast<std::size_t>(depth)];
+        c = c.joined(r);
+    }
+
+    // Opens a layer one deeper, empty.
+    void push_layer() {
+        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
+        ++depth;
+        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        content.resize(static_cast<std::size_t>(depth) + 1);
+        content[static_cast<std::size_t>(depth)] = PixelRect{};
+    }
 
     bool analytic() const { return options.antialias == Antialias::kAnalytic; }
 
@@ -514,6 +539,69 @@ struct Builder {
         return sign != 0 && x_flips <= 2 && y_flips <= 2;
     }
 
+    // The cover of a path's atlas coverage (`coverage`: its rectangle's rows, `stride` bytes
+    // apart): quads over the runs of non-empty 4-pixel block columns of each kBand-row band,
+    // bands and blocks on the device's 4-pixel grid. llvmpipe shades whole 4 × 4 blocks, so a
+    // band off that grid shades a block row more, and every block a quad touches costs a shader
+    // call even when its coverage is zero: the empty inside of a stroked loop or a ring is
+    // skipped. Bands of 16 rows, not 4: each quad is two triangles llvmpipe sets up and bins on
+    // the main thread, and the blocks on their shared diagonal are shaded twice (cubics2k,
+    // callgrind: 4 rows 2.61 G instructions, 8 rows 2.20 G, 16 rows 2.13 G). Runs are joined
+    // across gaps of up to kGap blocks: a quad fewer costs more than a few empty blocks shaded.
+    void cover_blocks(std::vector<Vertex>& cover, const PixelRect& rect,
+                      const std::uint8_t* coverage, std::size_t stride, Mode mode,
+                      const PremulColor& color) {
+        constexpr int kBand = 16;
+        constexpr int kGap = 2;
+        std::vector<std::uint8_t>& columns = plan.scratch_columns;
+        for (int top = rect.y0 & ~(kBand - 1); top < rect.y1; top += kBand) {
+            const int r0 = std::max(top, rect.y0) - rect.y0;
+            const int r1 = std::min(top + kBand, rect.y1) - rect.y0;
+            int lo = rect.x1 - rect.x0, hi = 0;
+            for (int k = r0; k < r1; ++k) {
+                const auto [a, b] = plan.scratch_spans[static_cast<std::size_t>(k)];
+                if (a < b) {
+                    lo = std::min(lo, a);
+                    hi = std::max(hi, b);
+                }
+            }
+            if (lo >= hi) continue;
+            // Block b spans device columns [4b, 4b + 4); the non-empty ones of the band.
+            const int b0 = (rect.x0 + lo) >> 2;
+            const int b1 = (rect.x0 + hi - 1) >> 2;
+            columns.assign(static_cast<std::size_t>(hi - lo), 0);
+            for (int k = r0; k < r1; ++k) {
+                const std::uint8_t* row = coverage + static_cast<std::size_t>(k) * stride;
+                for (int i = lo; i < hi; ++i) columns[static_cast<std::size_t>(i - lo)] |= row[i];
+            }
+            const auto occupied = [&](int block) {
+                const int c0 = std::max(4 * block, rect.x0 + lo) - rect.x0 - lo;
+                const int c1 = std::min(4 * block + 4, rect.x0 + hi) - rect.x0 - lo;
+                for (int c = c0; c < c1; ++c) {
+                    if (columns[static_cast<std::size_t>(c)] != 0) return true;
+                }
+                return false;
+            };
+            int block = b0;
+            while (block <= b1) {
+                if (!occupied(block)) {
+                    ++block;
+                    continue;
+                }
+                const int start = block;
+                int end = block + 1;  // one past the last used block of the run
+                for (int k = end; k <= b1 && k <= end + kGap; ++k) {
+                    if (occupied(k)) end = k + 1;
+                }
+                block = end;
+                quad(cover,
+                     PixelRect{std::max(4 * start, rect.x0 + lo), rect.y0 + r0,
+                               std::min(4 * end, rect.x0 + hi), rect.y0 + r1},
+                     mode, color);
+            }
+        }
+    }
+
     // `painted`: `color` is a paint reference (gl_paint.h's PaintRef), drawn with the painted
     // twins of the cover modes.
     void add_flat(FillRule rule, const PremulColor& color, bool painted = false) {
@@ -533,7 +621,7 @@ struct Builder {
                 const int index = std::max(1, any);
                 footprint(batch(index).cover, (*tri)[0], (*tri)[1], (*tri)[2],
                           paint_mode(Mode::kDirectTriangle, painted), color);
-                grid.mark(rect, index, false);
+                mark(rect, index, false);
                 return;
             }
         }
@@ -575,30 +663,12 @@ struct Builder {
                 std::vector<Vertex>& cover = batch(index).cover;
                 const std::size_t first = cover.size();
                 const Mode mode = paint_mode(Mode::kAtlasCoverage, painted);
-                // Cover bands of 4 rows, each only as wide as its non-zero columns: strokes
-                // and curvy fills leave most of their rectangle empty, and every covered
-                // fragment costs a texel fetch and a blend.
-                constexpr int kBand = 4;
-                for (int r = 0; r < h; r += kBand) {
-                    int lo = w, hi = 0;
-                    for (int k = r; k < std::min(h, r + kBand); ++k) {
-                        const auto [a, b] = plan.scratch_spans[static_cast<std::size_t>(k)];
-                        if (a < b) {
-                            lo = std::min(lo, a);
-                            hi = std::max(hi, b);
-                        }
-                    }
-                    if (lo >= hi) continue;
-                    quad(cover,
-                         PixelRect{rect.x0 + lo, rect.y0 + r, rect.x0 + hi,
-                                   rect.y0 + std::min(h, r + kBand)},
-                         mode, color);
-                }
+                cover_blocks(cover, rect, dst, static_cast<std::size_t>(p.width), mode, color);
                 for (std::size_t i = first; i < cover.size(); ++i) {
                     cover[i].ax = static_cast<float>(ax - rect.x0);
                     cover[i].ay = static_cast<float>(ay - rect.y0);
                 }
-                grid.mark(rect, index, false);
+                mark(rect, index, false);
                 return;
             }
             // Its mask must not overlap another mask of the batch, and it must draw after
@@ -613,7 +683,7 @@ struct Builder {
                  paint_mode(rule == FillRule::kNonZero ? Mode::kCoverNonZero : Mode::kCoverEvenOdd,
                             painted),
                  color);
-            grid.mark(rect, index, true);
+            mark(rect, index, true);
             return;
         }
         if (is_convex()) {
@@ -628,7 +698,7 @@ struct Builder {
                     cover.push_back(vertex(v, paint_mode(Mode::kSolid, painted), color));
                 }
             }
-            grid.mark(rect, index, false);
+            mark(rect, index, false);
             return;
         }
         // Stencil modes: members of a batch never overlap, so their stencil writes and covers
@@ -640,7 +710,7 @@ struct Builder {
             for (Point v : {pivot, p, q}) fan.push_back(vertex(v, Mode::kSolid, color));
         });
         quad(b.cover_stencil, rect, paint_mode(Mode::kSolid, painted), color);
-        grid.mark(rect, index, false);
+        mark(rect, index, false);
     }
 
     static PremulColor paint_color(const Paint& paint, float opacity) {
@@ -804,7 +874,7 @@ struct Builder {
                 cover[i].ay = static_cast<float>(q.atlas_dy);
                 cover[i].bx = q.frac_y;
             }
-            grid.mark(r, index, false);
+            mark(r, index, false);
             glyph_quads = true;
         }
     }
@@ -1022,7 +1092,7 @@ struct Builder {
             cover[i].ax = static_cast<float>(strip.ax);
             cover[i].ay = static_cast<float>(strip.ay - strip.y0);
         }
-        grid.mark(b, index, false);
+        mark(b, index, false);
     }
 
     // A group: inline when it needs no layer, else rendered into the next layer of the stack
@@ -1035,38 +1105,38 @@ struct Builder {
         }
         if (!(group.opacity > 0.0f)) return;  // an invisible layer draws nothing
         flush_segment();
-        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
-        ++depth;
-        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        push_layer();
         add_children(group, xf);
         flush_segment();
         // Clip, then mask (scene.h): each content into the layer above, multiplied in.
         for (const Mask* mask : {group.clip.get(), group.mask.get()}) {
             if (mask != nullptr) add_mask(*mask, xf);
         }
+        const PixelRect drawn = content[static_cast<std::size_t>(depth)];
         --depth;
+        // Outside what the layer's content drew it is transparent: composite only that part.
         std::vector<Vertex> q;
-        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, Mode::kComposite,
-             PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
+        quad(q, drawn, Mode::kComposite, PremulColor{0, 0, 0, std::min(group.opacity, 1.0f)});
         plan.steps.push_back(Step{Step::Kind::kPopLayer, {}, append(q)});
         plan.modes |= 1u << static_cast<unsigned>(Mode::kComposite);
+        PixelRect& parent_content = content[static_cast<std::size_t>(depth)];
+        parent_content = parent_content.joined(drawn);
     }
 
     // One clip or mask of the layer at `depth`: its content rendered into the next layer and
     // multiplied into this one (kApplyMask). Null content masks everything out: an empty
     // layer multiplies by zero.
     void add_mask(const Mask& mask, const Transform& xf) {
-        plan.steps.push_back(Step{Step::Kind::kPushLayer, {}, {}});
-        ++depth;
-        plan.max_layer_depth = std::max(plan.max_layer_depth, depth);
+        push_layer();
         if (mask.content != nullptr) add_group(*mask.content, xf);
         flush_segment();
         --depth;
         const Mode mode =
             mask.kind == Mask::Kind::kLuminance ? Mode::kMaskLuminance : Mode::kMaskAlpha;
+        // The masked layer is transparent outside its content, where multiplying changes
+        // nothing: the quad covers that content only.
         std::vector<Vertex> q;
-        quad(q, PixelRect{0, 0, options.width_px, options.height_px}, mode,
-             PremulColor{0, 0, 0, 1});
+        quad(q, content[static_cast<std::size_t>(depth)], mode, PremulColor{0, 0, 0, 1});
         plan.steps.push_back(Step{Step::Kind::kApplyMask, {}, append(q)});
         plan.modes |= 1u << static_cast<unsigned>(mode);
     }

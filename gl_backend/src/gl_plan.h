@@ -92,8 +92,10 @@ struct Step {
     /// below by it (its `composite` quad is kMaskAlpha or kMaskLuminance).
     enum class Kind : std::uint8_t { kBatch, kPushLayer, kPopLayer, kApplyMask };
     Kind kind = Kind::kBatch;
-    Batch batch;      ///< kBatch.
-    Range composite;  ///< kPopLayer, kApplyMask: the full-target composite quad.
+    Batch batch;  ///< kBatch.
+    /// kPopLayer, kApplyMask: the composite quad, over the rectangle drawn into the layer it
+    /// composites (kPopLayer) or masks (kApplyMask); that layer is transparent elsewhere.
+    Range composite;
 };
 
 /// Geometry of one batch while it is being collected (planner scratch, kept between frames so
@@ -147,6 +149,8 @@ struct Plan {
     FlatPath scratch_flat;
     CoverageScratch scratch_coverage;
     std::vector<std::pair<int, int>> scratch_spans;
+    /// A band's columns of coverage OR'ed over its rows (gl_plan.cpp cover_blocks); scratch.
+    std::vector<std::uint8_t> scratch_columns;
     /// Atlas text's 4 × 4 blocks in use (gl_plan.cpp); scratch reused between frames.
     std::vector<std::uint8_t> scratch_blocks;
     /// Atlas text's glyph quads of the run being planned; scratch reused between frames.
