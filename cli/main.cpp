@@ -6,8 +6,10 @@
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -375,6 +377,15 @@ int run_render(const std::vector<std::string>& argv) {
         }
     }
     options.max_work = 0.0;
+    // Parts of the scene a renderer left out (RenderWarning), each printed once.
+    std::set<std::tuple<int, int, std::string>> warned;
+    options.on_warning = [&](const RenderWarning& warning) {
+        if (!warned.emplace(warning.source.line, warning.source.column, warning.message).second) {
+            return;
+        }
+        std::fprintf(stderr, "vellum: warning: %s:%d:%d: %s\n", svg_options.filename.c_str(),
+                     warning.source.line, warning.source.column, warning.message.c_str());
+    };
 
     if (cairo) {
         Result<Pixmap> pixmap = CairoRenderer().render(scene, options);

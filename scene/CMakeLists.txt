@@ -2,6 +2,7 @@
 vellum_module(scene
     SOURCES
         src/canvas.cpp
+        src/group_transform.cpp
         src/paint_units.cpp
         src/text_run.cpp
         src/work_budget.cpp

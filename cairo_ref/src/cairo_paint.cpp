@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -295,10 +296,21 @@ Result<bool> set_pattern_source(cairo_t* cr, const ScenePattern& p, float opacit
     };
     const int w = side(aligned ? std::round(dev_w) : std::ceil(dev_w - 1e-3));
     const int h = side(aligned ? std::round(dev_h) : std::ceil(dev_h - 1e-3));
-    // raster → pattern space and → user space.
+    if (!(dev_w > 0.0) || !(dev_h > 0.0)) {
+        return make_error(ErrorCode::kInvalid, "pattern tile covers no area on the output");
+    }
+    // raster → pattern space (drawing the tile) and → user space (sampling it).
     const Transform raster_to_pattern =
         Transform::translate(p.tile.left, p.tile.top) * Transform::scale(tw / w, th / h);
-    Transform raster_to_user = p.transform * raster_to_pattern;
+    // A side under a pixel on the output is rasterised one pixel wide (side() above), so the
+    // raster is constant along it (the tile's average there). Sampled through the true
+    // mapping it would put 1/side into the pattern matrix, past pixman's 16.16 fixed point
+    // (Cairo then fails the whole context "out of memory": a 1e-6 tile did); stretched to one
+    // device pixel the repeated pattern is the same. GL's tiles are 1 px at least too.
+    const double stretch_x = w == 1 && dev_w < 1.0 ? 1.0 / dev_w : 1.0;
+    const double stretch_y = h == 1 && dev_h < 1.0 ? 1.0 / dev_h : 1.0;
+    Transform raster_to_user = p.transform * Transform::translate(p.tile.left, p.tile.top) *
+                               Transform::scale(tw / w * stretch_x, th / h * stretch_y);
     if (aligned) {
         const double ox = to_device.a() * d(p.tile.left) + to_device.e();
         const double oy = to_device.d() * d(p.tile.top) + to_device.f();
@@ -308,7 +320,10 @@ Result<bool> set_pattern_source(cairo_t* cr, const ScenePattern& p, float opacit
             *device_to_user * Transform::translate(std::ceil(ox - 0.5), std::ceil(oy - 0.5));
     }
     SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
-    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) return false;
+    if (const cairo_status_t s = cairo_surface_status(surface.get()); s != CAIRO_STATUS_SUCCESS) {
+        return make_error(ErrorCode::kLimit,
+                          std::string("pattern tile surface: cairo: ") + cairo_status_to_string(s));
+    }
     {
         ContextPtr tile(cairo_create(surface.get()));
         std::optional<Transform> pattern_to_raster = raster_to_pattern.inverted();
@@ -324,7 +339,10 @@ Result<bool> set_pattern_source(cairo_t* cr, const ScenePattern& p, float opacit
             cairo_paint_with_alpha(tile.get(), d(opacity));
         }
         if (!s) return s.error();
-        if (cairo_status(tile.get()) != CAIRO_STATUS_SUCCESS) return false;
+        if (const cairo_status_t t = cairo_status(tile.get()); t != CAIRO_STATUS_SUCCESS) {
+            return make_error(ErrorCode::kInvalid,
+                              std::string("pattern tile: cairo: ") + cairo_status_to_string(t));
+        }
     }
     cairo_surface_flush(surface.get());
     PatternPtr pattern(cairo_pattern_create_for_surface(surface.get()));

@@ -15,9 +15,11 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <unordered_set>
 #include <variant>
 #include <vector>
 
+#include "vellum/scene/group_transform.h"
 #include "vellum/scene/work_budget.h"
 
 namespace vellum {
@@ -28,6 +30,10 @@ constexpr int kCairoMaxSide = 32767;
 // Deeper nesting than this is refused rather than risking the stack; SVG documents from
 // libxml2 are capped at 256 levels already.
 constexpr int kMaxGroupDepth = 1024;
+// A Cairo error is sticky on its context, so a node that puts the context into one is left out
+// and the document drawn again without it (render()); past this many such nodes the document
+// fails, so a hostile one costs at most this many renders more.
+constexpr int kMaxDroppedNodes = 8;
 
 struct SurfaceDeleter {
     void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
@@ -113,15 +119,6 @@ cairo_antialias_t to_cairo(Antialias aa) {
     return aa == Antialias::kNone ? CAIRO_ANTIALIAS_NONE : CAIRO_ANTIALIAS_GRAY;
 }
 
-// Sets the source to `paint` with its alpha times `opacity` (cairo_paint.h); false when it
-// paints nothing, so the caller skips the fill or stroke. `bounds`: the shape's box for
-// objectBoundingBox units; `draw` renders pattern tiles (a failure there paints nothing).
-bool set_paint(cairo_t* cr, const Paint& paint, float opacity, const Rect& bounds = Rect::empty(),
-               const cairo_detail::DrawContentFn& draw = {}) {
-    Result<bool> painted = cairo_detail::set_paint_source(cr, paint, opacity, bounds, draw);
-    return painted && *painted;
-}
-
 // Appends `path` to Cairo's current path (in the current user space).
 void emit_path(cairo_t* cr, const Path& path) {
     cairo_new_path(cr);
@@ -152,9 +149,21 @@ void emit_path(cairo_t* cr, const Path& path) {
     });
 }
 
+// What one pass of the walk shares with the walkers of its pattern tiles: the nodes left out
+// after an earlier pass, the warnings of this pass, and the first node that put a context
+// into an error state.
+struct WalkState {
+    std::unordered_set<const Node*> skip;
+    std::vector<RenderWarning> warnings;
+    const Node* failed = nullptr;
+    SourcePos failed_at;
+    cairo_status_t failed_status = CAIRO_STATUS_SUCCESS;
+};
+
 class SceneWalker {
   public:
-    SceneWalker(cairo_t* cr, const RenderOptions& options) : cr_(cr), options_(options) {
+    SceneWalker(cairo_t* cr, const RenderOptions& options, WalkState& state, SourcePos at)
+        : cr_(cr), options_(options), state_(state), at_(at) {
         const float tol = options.approximation.tolerance_px;
         // flatten.h: values below 1e-4 are raised to 1e-4; a NaN falls back to the default.
         tolerance_px_ = std::isnan(tol) ? 0.1 : std::max(static_cast<double>(tol), 1e-4);
@@ -167,23 +176,33 @@ class SceneWalker {
         }
         // NaN opacity draws nothing, as opacity 0 does.
         if (!(group.opacity > 0.0f)) return Ok{};
-        // A non-invertible transform (scale(0), NaN) renders nothing in SVG, and would put the
-        // Cairo context into a sticky INVALID_MATRIX error state, so it is checked first on
-        // the composed matrix.
+        // The shared rule (group_transform.h) on the composed matrix, before Cairo sees it: a
+        // singular one renders nothing in SVG; one out of a double's range would put the
+        // context into a sticky INVALID_MATRIX state, so that group alone is left out.
         cairo_matrix_t composed = to_cairo(group.transform);
         cairo_matrix_t ctm;
         cairo_get_matrix(cr_, &ctm);
         cairo_matrix_multiply(&composed, &composed, &ctm);  // parent · child, as Cairo applies.
-        cairo_matrix_t probe = composed;
-        if (!is_finite(group.transform) || cairo_matrix_invert(&probe) != CAIRO_STATUS_SUCCESS) {
-            return Ok{};
+        const Transform to_device{composed.xx, composed.yx, composed.xy,
+                                  composed.yy, composed.x0, composed.y0};
+        switch (classify_group_transform(to_device)) {
+            case GroupTransform::kDrawable:
+                break;
+            case GroupTransform::kSingular:
+                return Ok{};
+            case GroupTransform::kOutOfRange:
+                warn(group_transform_warning(to_device));
+                return Ok{};
         }
         cairo_save(cr_);
         cairo_set_matrix(cr_, &composed);
         const bool layer = group.needs_layer();
         if (layer) cairo_push_group_with_content(cr_, CAIRO_CONTENT_COLOR_ALPHA);
         Status status = Ok{};
+        const SourcePos parent_at = at_;
         for (const Node& node : group.children) {
+            if (state_.skip.count(&node) != 0) continue;
+            if (node.source.line > 0) at_ = node.source;
             if (const auto* shape = std::get_if<Shape>(&node.item)) {
                 draw_shape(*shape);
             } else if (const auto* child = std::get_if<Group>(&node.item)) {
@@ -191,6 +210,18 @@ class SceneWalker {
             } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
                 draw_text(*run);
             }
+            // The innermost node after which the context is in error is the one to leave out
+            // (checked here, before the enclosing groups see it).
+            if (status && state_.failed == nullptr) {
+                if (const cairo_status_t s = cairo_status(cr_); s != CAIRO_STATUS_SUCCESS) {
+                    state_.failed = &node;
+                    state_.failed_at = at_;
+                    state_.failed_status = s;
+                    // The context draws nothing more: stop the walk here.
+                    status = cairo_failure(s, "rendering");
+                }
+            }
+            at_ = parent_at;
             if (!status) break;
         }
         if (layer && (group.clip != nullptr || group.mask != nullptr)) {
@@ -209,6 +240,22 @@ class SceneWalker {
     }
 
   private:
+    void warn(std::string message) {
+        state_.warnings.push_back(RenderWarning{at_, std::move(message)});
+    }
+
+    // Sets the source for a fill or stroke (cairo_paint.h); false when it paints nothing. A
+    // paint that failed (a pattern tile Cairo could not draw) is left out with a warning.
+    bool set_paint(const Shape& shape, const Paint& paint, float opacity) {
+        Result<bool> painted = cairo_detail::set_paint_source(
+            cr_, paint, opacity, paint_bounds(shape, paint), tile_drawer());
+        if (!painted) {
+            warn("paint left out: " + painted.error().message);
+            return false;
+        }
+        return *painted;
+    }
+
     // `text`: the run `shape` outlines, whose path comes from cairo_glyph_path (cairo_text.h).
     void draw_shape(const Shape& shape, const TextRun* text = nullptr) {
         if (shape.path == nullptr || shape.path->empty()) return;
@@ -223,8 +270,7 @@ class SceneWalker {
             cairo_set_antialias(cr_, aa);
             cairo_set_tolerance(cr_, tolerance_px_);
             cairo_set_fill_rule(cr_, to_cairo(shape.fill->rule));
-            if (set_paint(cr_, shape.fill->paint, shape.fill->opacity,
-                          paint_bounds(shape, shape.fill->paint), tile_drawer())) {
+            if (set_paint(shape, shape.fill->paint, shape.fill->opacity)) {
                 cairo_fill_preserve(cr_);
             }
         }
@@ -256,8 +302,7 @@ class SceneWalker {
                 if (offset < 0.0) offset += period;
                 cairo_set_dash(cr_, dashes.data(), static_cast<int>(dashes.size()), offset);
             }
-            if (set_paint(cr_, shape.stroke->paint, shape.stroke->opacity,
-                          paint_bounds(shape, shape.stroke->paint), tile_drawer())) {
+            if (set_paint(shape, shape.stroke->paint, shape.stroke->opacity)) {
                 cairo_stroke_preserve(cr_);
             }
         }
@@ -283,8 +328,7 @@ class SceneWalker {
         if (shape->fill && cairo_detail::use_show_glyphs(run, options_.text_mode)) {
             if (shape->fill->opacity > 0.0f) {
                 cairo_set_operator(cr_, CAIRO_OPERATOR_OVER);
-                if (set_paint(cr_, shape->fill->paint, shape->fill->opacity,
-                              paint_bounds(*shape, shape->fill->paint), tile_drawer())) {
+                if (set_paint(*shape, shape->fill->paint, shape->fill->opacity)) {
                     cairo_detail::show_text_glyphs(cr_, run, to_cairo(options_.antialias));
                 }
             }
@@ -300,16 +344,30 @@ class SceneWalker {
         return shape.path->tight_bounds();
     }
 
-    // Pattern tiles are drawn by a walker of their own on the tile's context (cairo_paint.h).
+    // Pattern tiles are drawn by a walker of their own on the tile's context (cairo_paint.h),
+    // with its own error record: an error there stays in the tile's context, so the tile
+    // fails (and its paint is left out) rather than the document.
     cairo_detail::DrawContentFn tile_drawer() const {
-        return [this](cairo_t* cr, const Group& content) {
-            SceneWalker walker(cr, options_);
-            return walker.draw_group(content, 1);
+        return [this](cairo_t* cr, const Group& content) -> Status {
+            WalkState tile_state;
+            tile_state.skip = state_.skip;
+            SceneWalker walker(cr, options_, tile_state, at_);
+            Status s = walker.draw_group(content, 1);
+            state_.warnings.insert(state_.warnings.end(), tile_state.warnings.begin(),
+                                   tile_state.warnings.end());
+            if (s && tile_state.failed != nullptr) {
+                return make_error(ErrorCode::kInvalid,
+                                  std::string("pattern tile: cairo: ") +
+                                      cairo_status_to_string(tile_state.failed_status));
+            }
+            return s;
         };
     }
 
     cairo_t* cr_;
     const RenderOptions& options_;
+    WalkState& state_;
+    SourcePos at_;  // the current node's position, or its nearest enclosing known one
     double tolerance_px_ = 0.1;
 };
 
@@ -334,24 +392,13 @@ void copy_out(cairo_surface_t* surface, Pixmap& out) {
 
 }  // namespace
 
-Result<Pixmap> CairoRenderer::render(const Scene& scene, const RenderOptions& options) {
+namespace {
+
+// One pass: the scene drawn into a new surface, leaving out the nodes in `state.skip`. A
+// Cairo error with a node to blame is returned as kInvalid with `state.failed` set.
+Result<Pixmap> render_pass(const Scene& scene, const RenderOptions& options, WalkState& state) {
     const int w = options.width_px;
     const int h = options.height_px;
-    if (w < 1 || h < 1) {
-        return make_error(ErrorCode::kInvalid, "cairo: output size " + std::to_string(w) + "x" +
-                                                   std::to_string(h) + " is empty");
-    }
-    if (w > kCairoMaxSide || h > kCairoMaxSide) {
-        return make_error(ErrorCode::kLimit, "cairo: output size " + std::to_string(w) + "x" +
-                                                 std::to_string(h) +
-                                                 " exceeds Cairo's 32767 px limit");
-    }
-    if (!is_finite(options.view)) {
-        return make_error(ErrorCode::kInvalid, "cairo: the view transform is not finite");
-    }
-    // The document-wide work budget (scene/work_budget.h), before any surface is made.
-    if (Status s = check_work_budget(scene, options); !s) return s.error();
-    if (Status s = validate_halftone(options.halftone); !s) return s.error();
     SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
     if (cairo_status_t s = cairo_surface_status(surface.get()); s != CAIRO_STATUS_SUCCESS) {
         return cairo_failure(
@@ -374,23 +421,76 @@ Result<Pixmap> CairoRenderer::render(const Scene& scene, const RenderOptions& op
     // singular view maps everything onto a line, so only the background shows.
     cairo_matrix_t view = to_cairo(options.view);
     cairo_matrix_t view_inverse = view;
-    if (cairo_matrix_invert(&view_inverse) != CAIRO_STATUS_SUCCESS) {
-        Pixmap out(w, h);
-        copy_out(surface.get(), out);
-        apply_halftone(out, options.halftone);
-        return out;
-    }
-    cairo_set_matrix(cr, &view);
-    SceneWalker walker(cr, options);
-    if (Status s = walker.draw_group(scene.root, 0); !s) return s.error();
-    if (cairo_status_t s = cairo_status(cr); s != CAIRO_STATUS_SUCCESS) {
-        return cairo_failure(s, "rendering");
+    if (cairo_matrix_invert(&view_inverse) == CAIRO_STATUS_SUCCESS) {
+        cairo_set_matrix(cr, &view);
+        SceneWalker walker(cr, options, state, SourcePos{});
+        if (Status s = walker.draw_group(scene.root, 0); !s) return s.error();
+        if (cairo_status_t s = cairo_status(cr); s != CAIRO_STATUS_SUCCESS) {
+            return cairo_failure(s, "rendering");
+        }
     }
     Pixmap out(w, h);
     copy_out(surface.get(), out);
     // The --halftone screen on the CPU (image/halftone.h), the definition the GL pass matches.
     apply_halftone(out, options.halftone);
     return out;
+}
+
+// Each warning once, in order: a node inside a pattern tile warns once per use.
+void report(const std::vector<RenderWarning>& warnings, const RenderOptions& options) {
+    if (!options.on_warning) return;
+    std::vector<const RenderWarning*> seen;
+    for (const RenderWarning& w : warnings) {
+        const bool repeat = std::any_of(seen.begin(), seen.end(), [&](const RenderWarning* o) {
+            return o->source.line == w.source.line && o->source.column == w.source.column &&
+                   o->message == w.message;
+        });
+        if (repeat) continue;
+        seen.push_back(&w);
+        options.on_warning(w);
+    }
+}
+
+}  // namespace
+
+Result<Pixmap> CairoRenderer::render(const Scene& scene, const RenderOptions& options) {
+    const int w = options.width_px;
+    const int h = options.height_px;
+    if (w < 1 || h < 1) {
+        return make_error(ErrorCode::kInvalid, "cairo: output size " + std::to_string(w) + "x" +
+                                                   std::to_string(h) + " is empty");
+    }
+    if (w > kCairoMaxSide || h > kCairoMaxSide) {
+        return make_error(ErrorCode::kLimit, "cairo: output size " + std::to_string(w) + "x" +
+                                                 std::to_string(h) +
+                                                 " exceeds Cairo's 32767 px limit");
+    }
+    if (!is_finite(options.view)) {
+        return make_error(ErrorCode::kInvalid, "cairo: the view transform is not finite");
+    }
+    // The document-wide work budget (scene/work_budget.h), before any surface is made.
+    if (Status s = check_work_budget(scene, options); !s) return s.error();
+    if (Status s = validate_halftone(options.halftone); !s) return s.error();
+    // A node that puts the context into an error state (one no rule above foresaw: pixman
+    // refusing a pattern matrix, a sub-surface Cairo cannot make) is left out alone with a
+    // warning, and the scene drawn again without it.
+    std::vector<RenderWarning> dropped;
+    std::unordered_set<const Node*> skip;
+    for (int pass = 0;; ++pass) {
+        WalkState state;
+        state.skip = skip;
+        Result<Pixmap> out = render_pass(scene, options, state);
+        if (out) {
+            dropped.insert(dropped.end(), state.warnings.begin(), state.warnings.end());
+            report(dropped, options);
+            return out;
+        }
+        if (state.failed == nullptr || pass == kMaxDroppedNodes) return out.error();
+        skip.insert(state.failed);
+        dropped.push_back(RenderWarning{
+            state.failed_at,
+            std::string("left out: cairo: ") + cairo_status_to_string(state.failed_status)});
+    }
 }
 
 const char* cairo_version_string() { return ::cairo_version_string(); }

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <optional>
 
+#include "vellum/scene/group_transform.h"
 #include "vellum/text/outline.h"
 #include "vellum/vector/flatten.h"
 #include "vellum/vector/stroke.h"
@@ -252,6 +253,7 @@ struct Builder {
     FlatPath& flat;                     // reused between paths
     std::vector<Point> clip_a, clip_b;  // clip_to_guard's scratch
     int depth = 0;
+    SourcePos at;  // the current node's position, or its nearest enclosing known one
 
     Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
         : options(o),
@@ -1029,6 +1031,15 @@ struct Builder {
     // and composited with its opacity.
     void add_group(const Group& group, const Transform& parent) {
         const Transform xf = parent * group.transform;
+        // The rule Cairo applies too (scene/group_transform.h): past a double's range the
+        // group alone is left out, with a warning.
+        if (const GroupTransform use = classify_group_transform(xf);
+            use != GroupTransform::kDrawable) {
+            if (use == GroupTransform::kOutOfRange && options.on_warning) {
+                options.on_warning(RenderWarning{at, group_transform_warning(xf)});
+            }
+            return;
+        }
         if (!group.needs_layer()) {
             add_children(group, xf);
             return;
@@ -1072,7 +1083,9 @@ struct Builder {
     }
 
     void add_children(const Group& group, const Transform& xf) {
+        const SourcePos parent_at = at;
         for (const Node& node : group.children) {
+            if (node.source.line > 0) at = node.source;
             // A shape draws after the open strip of atlas text; a group closes it where it
             // needs a layer (flush_segment) and otherwise by its own shapes.
             if (std::holds_alternative<Shape>(node.item)) close_strip();
@@ -1083,6 +1096,7 @@ struct Builder {
             } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
                 add_text(*run, xf);
             }
+            at = parent_at;
         }
     }
 };

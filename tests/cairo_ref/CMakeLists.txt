@@ -2,6 +2,7 @@ vellum_test(cairo_ref_tests
     SOURCES
         cairo_renderer_test.cpp
         cairo_mask_test.cpp
+        cairo_degenerate_test.cpp
     DEPS vellum::cairo_ref vellum::image
     LABEL cairo_ref)
 

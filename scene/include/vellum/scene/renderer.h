@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "vellum/base/result.h"
 #include "vellum/fill/color.h"
@@ -38,6 +40,22 @@ enum class TextMode : std::uint8_t {
 /// resvg corpus at most 2e4), the hostile fixtures/fuzz/work-*.svg 13–22× more.
 inline constexpr double kDefaultMaxWork = 2e7;
 
+/// A part of the scene a renderer left out because it cannot draw it, while the rest renders
+/// (issue #12): a group whose transform to the output is unusable (scene/group_transform.h), a
+/// paint the backend cannot make (a pattern tile Cairo's pixman cannot sample), a sub-layer
+/// the backend refused. Both renderers drop the same groups for the same reasons.
+struct RenderWarning {
+    /// The dropped node's Node::source, or its nearest enclosing node's where its own is
+    /// unknown; 0:0 when no enclosing node has one (scenes built through the API).
+    SourcePos source;
+    /// What was left out and why, without the position ("group left out: its transform
+    /// scales by 1e+155, past the 1e+18 a renderer can draw").
+    std::string message;
+};
+
+/// Receives each RenderWarning as it happens, on the thread calling render().
+using RenderWarningFn = std::function<void(const RenderWarning&)>;
+
 /// What to render and how.
 struct RenderOptions {
     /// Output size in pixels. Range [1, ∞). Default: 0 (must be set).
@@ -68,6 +86,10 @@ struct RenderOptions {
     /// unscreened frame: GL as a GPU pass, Cairo on the CPU; bands and tiles screen in absolute
     /// device pixels. An invalid one makes render fail with kInvalid. Default: off.
     Halftone halftone;
+    /// Called for each part of the scene left out (RenderWarning); the render still succeeds.
+    /// A node may be reported more than once (GL renders pattern tiles and output tiles
+    /// separately), so a caller printing them removes repeats. Default: empty (discarded).
+    RenderWarningFn on_warning;
 };
 
 /// A backend that turns a Scene into pixels. Implementations: the GL stencil renderer
