@@ -5,7 +5,11 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +63,71 @@ const OsMesaLibrary& osmesa() {
     return library;
 }
 
+// The live contexts of each kind, released at exit before the library's own exit handlers
+// run (gl_context.h). Never destroyed: renderers in statics unregister after every
+// destructor of this file's statics could have run.
+class LiveContexts {
+  public:
+    using ReleaseFn = void (*)(void* context);
+
+    static LiveContexts& get() {
+        static LiveContexts* const live = new LiveContexts;  // intentionally never freed
+        return *live;
+    }
+
+    // Records a context just made; the first of `kind` registers the exit handler, after the
+    // library registered its own while making it.
+    void add(GlContextKind kind, void* context, ReleaseFn release) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        Kind& k = kinds_[index(kind)];
+        k.live.push_back({context, release});
+        if (!k.handler_registered) {
+            k.handler_registered = true;
+            std::atexit(kind == GlContextKind::kEgl ? &release_egl : &release_osmesa);
+        }
+    }
+
+    // Forgets a context destroyed by its owner; false when the exit handler released it
+    // already (the owner must then not touch it).
+    bool remove(GlContextKind kind, void* context) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        std::vector<Entry>& live = kinds_[index(kind)].live;
+        const auto it = std::find_if(live.begin(), live.end(),
+                                     [&](const Entry& e) { return e.context == context; });
+        if (it == live.end()) return false;
+        live.erase(it);
+        return true;
+    }
+
+    bool released() const { return released_.load(std::memory_order_acquire); }
+
+  private:
+    struct Entry {
+        void* context;
+        ReleaseFn release;
+    };
+    struct Kind {
+        std::vector<Entry> live;
+        bool handler_registered = false;
+    };
+
+    static std::size_t index(GlContextKind kind) { return kind == GlContextKind::kEgl ? 1 : 0; }
+
+    static void release_osmesa() { get().release_all(GlContextKind::kOsMesa); }
+    static void release_egl() { get().release_all(GlContextKind::kEgl); }
+
+    void release_all(GlContextKind kind) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        released_.store(true, std::memory_order_release);
+        for (const Entry& e : kinds_[index(kind)].live) e.release(e.context);
+        kinds_[index(kind)].live.clear();
+    }
+
+    std::mutex mutex_;
+    Kind kinds_[2];
+    std::atomic<bool> released_{false};
+};
+
 ProcAddress osmesa_proc(const char* name) {
     return reinterpret_cast<ProcAddress>(osmesa().get_proc_address(name));
 }
@@ -70,7 +139,8 @@ ProcAddress egl_proc(const char* name) {
 class OsMesaContext final : public Context {
   public:
     ~OsMesaContext() override {
-        if (context_ != nullptr) osmesa().destroy_context(context_);
+        if (context_ == nullptr) return;
+        if (LiveContexts::get().remove(GlContextKind::kOsMesa, this)) release(this);
     }
 
     Status init() {
@@ -97,10 +167,12 @@ class OsMesaContext final : public Context {
             return make_error(ErrorCode::kGl,
                               "OSMesaCreateContextAttribs failed (no GL 3.3 core profile)");
         }
+        LiveContexts::get().add(GlContextKind::kOsMesa, this, &release);
         return make_current();
     }
 
     Status make_current() override {
+        if (context_ == nullptr) return make_error(ErrorCode::kGl, "the OSMesa context is gone");
         // OSMesa needs a colour buffer to make a context current; a 1×1 one suffices since
         // every draw goes into an FBO.
         if (!osmesa().make_current(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
@@ -112,6 +184,12 @@ class OsMesaContext final : public Context {
     GetProcFn get_proc() const override { return &osmesa_proc; }
 
   private:
+    static void release(void* self) {
+        auto* c = static_cast<OsMesaContext*>(self);
+        osmesa().destroy_context(c->context_);
+        c->context_ = nullptr;
+    }
+
     OSMesaContext context_ = nullptr;
     unsigned char dummy_[4] = {};
 };
@@ -131,12 +209,8 @@ bool has_extension(const char* list, std::string_view name) {
 class EglContext final : public Context {
   public:
     ~EglContext() override {
-        if (display_ == EGL_NO_DISPLAY) return;
-        eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-        // No eglTerminate: the display is shared by every EGL renderer in the process
-        // (eglGetPlatformDisplay returns the same handle), so terminating it would pull it from
-        // under the others; the driver frees it at exit.
+        if (context_ == EGL_NO_CONTEXT) return;
+        if (LiveContexts::get().remove(GlContextKind::kEgl, this)) release(this);
     }
 
     Status init() {
@@ -170,10 +244,13 @@ class EglContext final : public Context {
         if (context_ == EGL_NO_CONTEXT) {
             return make_error(ErrorCode::kGl, "eglCreateContext (GL 3.3 core) failed");
         }
+        LiveContexts::get().add(GlContextKind::kEgl, this, &release);
         return make_current();
     }
 
     Status make_current() override {
+        if (context_ == EGL_NO_CONTEXT)
+            return make_error(ErrorCode::kGl, "the EGL context is gone");
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
             return make_error(ErrorCode::kGl, "eglMakeCurrent without a surface failed");
         }
@@ -183,6 +260,16 @@ class EglContext final : public Context {
     GetProcFn get_proc() const override { return &egl_proc; }
 
   private:
+    // No eglTerminate: the display is shared by every EGL renderer in the process
+    // (eglGetPlatformDisplay returns the same handle), so terminating it would pull it from
+    // under the others; EGL's own exit handler terminates it, after this ran.
+    static void release(void* self) {
+        auto* c = static_cast<EglContext*>(self);
+        eglMakeCurrent(c->display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(c->display_, c->context_);
+        c->context_ = EGL_NO_CONTEXT;
+    }
+
     static EGLDisplay initialize(EGLDisplay display) {
         if (display == EGL_NO_DISPLAY) return EGL_NO_DISPLAY;
         EGLint major = 0;
@@ -230,6 +317,8 @@ class EglContext final : public Context {
 };
 
 }  // namespace
+
+bool contexts_released() { return LiveContexts::get().released(); }
 
 Result<std::unique_ptr<Context>> create_context(GlContextKind kind) {
     if (kind == GlContextKind::kEgl) {

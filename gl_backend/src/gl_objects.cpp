@@ -1,11 +1,37 @@
 #include "gl_objects.h"
 
+#include <atomic>
 #include <string>
 
+#include "gl_context.h"
+
 namespace vellum::gl {
+namespace {
+
+// Relaxed: a statistic read between frames, never a synchronisation point.
+std::atomic<std::size_t> live_objects{0};
+
+}  // namespace
+
+void Object::count(int delta) {
+    if (delta > 0) {
+        live_objects.fetch_add(1, std::memory_order_relaxed);
+    } else {
+        live_objects.fetch_sub(1, std::memory_order_relaxed);
+    }
+}
+
+std::size_t Object::live() { return live_objects.load(std::memory_order_relaxed); }
 
 void Object::reset() {
     if (id_ == 0 || api_ == nullptr) return;
+    // At exit, after the contexts were released (gl_context.h), no GL call is allowed: the
+    // object went with its context.
+    count(-1);
+    if (contexts_released()) {
+        id_ = 0;
+        return;
+    }
     switch (kind_) {
         case Kind::kTexture:
             api_->DeleteTextures(1, &id_);

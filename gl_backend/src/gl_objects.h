@@ -4,6 +4,7 @@
 // makes them: the renderer (gl_renderer.cpp), the halftone pass (gl_halftone.cpp) and the
 // paint textures (gl_paint.cpp) share them.
 
+#include <cstddef>
 #include <initializer_list>
 #include <utility>
 
@@ -31,7 +32,9 @@ class Object {
         kShader
     };
     Object() = default;
-    Object(const Api* api, Kind kind, GLuint id) : api_(api), kind_(kind), id_(id) {}
+    Object(const Api* api, Kind kind, GLuint id) : api_(api), kind_(kind), id_(id) {
+        if (id_ != 0) count(+1);
+    }
     Object(Object&& o) noexcept : api_(o.api_), kind_(o.kind_), id_(std::exchange(o.id_, 0)) {}
     Object& operator=(Object&& o) noexcept {
         if (this != &o) {
@@ -51,7 +54,13 @@ class Object {
     /// Deletes the object; nothing when empty.
     void reset();
 
+    /// Objects holding a GL name in this process now, all kinds and renderers together
+    /// (GlRenderer::live_objects).
+    static std::size_t live();
+
   private:
+    static void count(int delta);
+
     const Api* api_ = nullptr;
     Kind kind_ = Kind::kNone;
     GLuint id_ = 0;

@@ -293,10 +293,20 @@ struct GlRenderer::Impl {
         return Ok{};
     }
 
-    // The program for `modes`, compiled and linked on first use.
+    // The program for `modes`, compiled and linked on first use. Past kMaxPrograms (a
+    // long-lived renderer meeting ever new combinations: the soak test linked 50 in 400
+    // frames, ~1 MiB of JIT code each) a program for a superset is used, or else one for the
+    // union of every set so far, so the cache grows by at most one per mode bit more.
     Result<const Program*> program_for(std::uint32_t modes) {
+        static constexpr std::size_t kMaxPrograms = 8;
         for (const Program& p : programs) {
             if (p.modes == modes) return &p;
+        }
+        if (programs.size() >= kMaxPrograms) {
+            for (const Program& p : programs) {
+                if ((p.modes & modes) == modes) return &p;
+            }
+            for (const Program& p : programs) modes |= p.modes;
         }
         Object& vs = gl::uses_paint(modes) ? paint_vertex_shader : vertex_shader;
         if (vs.id() == 0) {
@@ -716,5 +726,7 @@ Status GlRenderer::render_to_png(const Scene& scene, const RenderOptions& option
 }
 
 std::string GlRenderer::description() const { return impl_->description; }
+
+std::size_t GlRenderer::live_objects() { return gl::Object::live(); }
 
 }  // namespace vellum

@@ -33,3 +33,19 @@ if(Python3_Interpreter_FOUND)
             --workdir ${CMAKE_BINARY_DIR}/test-out/hostile)
     set_tests_properties(hostile PROPERTIES LABELS robustness TIMEOUT 900)
 endif()
+
+# The soak test (issue #12, "long runs"): one GL and one Cairo renderer through 10,000 varied
+# frames with resident memory and live GL objects checked flat after the warm-up. Under the
+# sanitizers each frame costs ~20× more, so CI's ASan step runs fewer.
+add_executable(soak_test soak_test.cpp)
+target_link_libraries(soak_test PRIVATE vellum::gl_backend vellum::cairo_ref vellum::svg
+    vellum::text)
+target_compile_definitions(soak_test PRIVATE VELLUM_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/fixtures")
+vellum_target_defaults(soak_test)
+if(VELLUM_SANITIZE)
+    set(soak_frames 800)
+else()
+    set(soak_frames 10000)
+endif()
+add_test(NAME soak COMMAND soak_test --frames ${soak_frames} --warmup 500)
+set_tests_properties(soak PROPERTIES LABELS robustness TIMEOUT 900)

@@ -19,6 +19,7 @@
 
 #include "mutation.h"
 #include "seeds.h"
+#include "test_fonts.h"
 #include "vellum/cairo_ref/cairo_renderer.h"
 #include "vellum/svg/svg.h"
 #include "vellum/text/font_database.h"
@@ -27,18 +28,9 @@ namespace vellum {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::make_fonts;
 using testing::read_file;
 using testing::seed_documents;
-
-text::FontDatabase make_fonts() {
-    text::FontDatabaseOptions options;
-    options.skip_system_fonts = true;
-    text::FontDatabase fonts(options);
-    // DejaVu from fonts-dejavu-core (CI installs it): text elements then take the layout path.
-    (void)fonts.add_font_dir("/usr/share/fonts/truetype/dejavu");
-    fonts.set_default_family("DejaVu Sans");
-    return fonts;
-}
 
 struct Timing {
     std::chrono::steady_clock::duration parse{};

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -35,6 +36,12 @@ class GlRenderer final : public Renderer {
 
     /// GL_RENDERER and GL_VERSION of the context, for reports.
     std::string description() const;
+
+    /// The GL objects (textures, renderbuffers, framebuffers, buffers, vertex arrays, programs,
+    /// shaders) the GL backend holds in this process now, every renderer together: an
+    /// introspection for leak tests (tests/robustness/soak_test.cpp), counted by the backend's
+    /// owning wrapper, so objects Mesa makes on its own are not included.
+    static std::size_t live_objects();
 
     struct Impl;
 
