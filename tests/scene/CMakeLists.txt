@@ -1,6 +1,7 @@
 vellum_test(scene_tests
     SOURCES
         canvas_test.cpp
+        group_transform_test.cpp
     DEPS vellum::scene
     LABEL scene)
 
