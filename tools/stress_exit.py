@@ -16,7 +16,8 @@ By default glibc's allocator is told to overwrite memory as it is freed and to k
 per-thread cache of freed blocks (GLIBC_TUNABLES glibc.malloc.perturb and tcache_count=0): a
 read of memory freed by an earlier exit handler then finds garbage at once, so a use after free
 during teardown crashes every run instead of once in thousands (the exit crash of issue #12
-went from 1 in >200 runs to 3 in 3). --no-poison runs with the allocator as it is.
+went from 1 in >200 runs to 3 in 3); under ASan, its allocator fills freed blocks the same way.
+--no-poison runs with the allocator as it is.
 
 Exit status: 0 when every run passed, 1 otherwise. The summary line reads
   "stress_exit: N runs, F failures (signal SIGSEGV: k, ...)".
@@ -172,9 +173,11 @@ def main():
     env["ASAN_OPTIONS"] = env.get("ASAN_OPTIONS", "") + ":abort_on_error=1:disable_coredump=0"
     env["UBSAN_OPTIONS"] = env.get("UBSAN_OPTIONS", "") + ":print_stacktrace=1"
     if not args.no_poison:
-        # ASan has an allocator of its own and ignores these.
         tunables = "glibc.malloc.perturb=165:glibc.malloc.tcache_count=0"
         env["GLIBC_TUNABLES"] = ":".join(t for t in (env.get("GLIBC_TUNABLES"), tunables) if t)
+        # ASan's allocator ignores those, and cannot see reads from uninstrumented libraries
+        # (libOSMesa): it fills freed blocks itself with these.
+        env["ASAN_OPTIONS"] += ":max_free_fill_size=4096:free_fill_byte=165"
     burners = [burn(24 * 3600) for _ in range(args.load)]
     causes = collections.Counter()
     by_job = collections.Counter()

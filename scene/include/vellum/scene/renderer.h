@@ -48,12 +48,14 @@ struct RenderWarning {
     /// The dropped node's Node::source, or its nearest enclosing node's where its own is
     /// unknown; 0:0 when no enclosing node has one (scenes built through the API).
     SourcePos source;
-    /// What was left out and why, without the position ("group left out: its transform
-    /// scales by 1e+155, past the 1e+18 a renderer can draw").
+    /// What was left out and why, without the position ("group left out: its transform to
+    /// the output has determinant 1e+310, past what a double inverts").
     std::string message;
 };
 
-/// Receives each RenderWarning as it happens, on the thread calling render().
+/// Receives each RenderWarning during render(), on the calling thread (GL as it plans, Cairo
+/// once its last pass is drawn: it may draw the scene again without a node, see
+/// cairo_renderer.h).
 using RenderWarningFn = std::function<void(const RenderWarning&)>;
 
 /// What to render and how.
