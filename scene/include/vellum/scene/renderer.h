@@ -92,6 +92,11 @@ struct RenderOptions {
     /// A node may be reported more than once (GL renders pattern tiles and output tiles
     /// separately), so a caller printing them removes repeats. Default: empty (discarded).
     RenderWarningFn on_warning;
+    /// Called as a long render advances, with the fraction done in [0, 1]: never decreasing,
+    /// and 1 last when the render succeeds. GlRenderer::render_to_png reports after each tile
+    /// it encodes; whole-frame renders (Renderer::render) do not call it. Called on the
+    /// rendering thread; it must be cheap (the CLI's progress bar). Default: empty (none).
+    std::function<void(double fraction)> progress;
 };
 
 /// A backend that turns a Scene into pixels. Implementations: the GL stencil renderer
