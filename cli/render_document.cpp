@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 
 #include "vellum/image/output_path.h"
@@ -132,6 +135,15 @@ int render_document(const DocumentContext& context, Renderers& renderers, const 
         context.progress, filename,
         std::chrono::milliseconds(static_cast<long long>(args.progress_delay_s * 1000.0)));
     options.progress = [&progress](double fraction) { progress.update(fraction); };
+    // Parts of the scene a renderer left out (RenderWarning), each printed once.
+    std::set<std::tuple<int, int, std::string>> warned;
+    options.on_warning = [&](const RenderWarning& warning) {
+        if (!warned.emplace(warning.source.line, warning.source.column, warning.message).second) {
+            return;
+        }
+        std::fprintf(stderr, "vellum: warning: %s:%d:%d: %s\n", filename.c_str(),
+                     warning.source.line, warning.source.column, warning.message.c_str());
+    };
 
     if (cairo) {
         // Cairo renders the frame in one call: its progress is the start and the end.

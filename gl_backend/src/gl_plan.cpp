@@ -18,6 +18,7 @@
 #include <cmath>
 #include <optional>
 
+#include "vellum/scene/group_transform.h"
 #include "vellum/text/outline.h"
 #include "vellum/vector/flatten.h"
 #include "vellum/vector/stroke.h"
@@ -261,6 +262,7 @@ struct Builder {
     // Per layer depth, the pixels drawn into that layer so far (every draw goes through mark):
     // a layer's composite, and a mask applied to it, cover only these, not the whole target.
     std::vector<PixelRect> content{PixelRect{}};
+    SourcePos at;  // the current node's position, or its nearest enclosing known one
 
     Builder(const RenderOptions& o, Plan& p, const PlanConfig& c, const SegmentSink& s)
         : options(o),
@@ -1099,6 +1101,15 @@ struct Builder {
     // and composited with its opacity.
     void add_group(const Group& group, const Transform& parent) {
         const Transform xf = parent * group.transform;
+        // The rule Cairo applies too (scene/group_transform.h): past a double's range the
+        // group alone is left out, with a warning.
+        if (const GroupTransform use = classify_group_transform(xf);
+            use != GroupTransform::kDrawable) {
+            if (use == GroupTransform::kOutOfRange && options.on_warning) {
+                options.on_warning(RenderWarning{at, group_transform_warning(xf)});
+            }
+            return;
+        }
         if (!group.needs_layer()) {
             add_children(group, xf);
             return;
@@ -1142,7 +1153,9 @@ struct Builder {
     }
 
     void add_children(const Group& group, const Transform& xf) {
+        const SourcePos parent_at = at;
         for (const Node& node : group.children) {
+            if (node.source.line > 0) at = node.source;
             // A shape draws after the open strip of atlas text; a group closes it where it
             // needs a layer (flush_segment) and otherwise by its own shapes.
             if (std::holds_alternative<Shape>(node.item)) close_strip();
@@ -1153,6 +1166,7 @@ struct Builder {
             } else if (const auto* run = std::get_if<TextRun>(&node.item)) {
                 add_text(*run, xf);
             }
+            at = parent_at;
         }
     }
 };

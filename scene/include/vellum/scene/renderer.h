@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "vellum/base/result.h"
 #include "vellum/fill/color.h"
@@ -39,6 +40,24 @@ enum class TextMode : std::uint8_t {
 /// resvg corpus at most 2e4), the hostile fixtures/fuzz/work-*.svg 13–22× more.
 inline constexpr double kDefaultMaxWork = 2e7;
 
+/// A part of the scene a renderer left out because it cannot draw it, while the rest renders
+/// (issue #12): a group whose transform to the output is unusable (scene/group_transform.h), a
+/// paint the backend cannot make (a pattern tile Cairo's pixman cannot sample), a sub-layer
+/// the backend refused. Both renderers drop the same groups for the same reasons.
+struct RenderWarning {
+    /// The dropped node's Node::source, or its nearest enclosing node's where its own is
+    /// unknown; 0:0 when no enclosing node has one (scenes built through the API).
+    SourcePos source;
+    /// What was left out and why, without the position ("group left out: its transform to
+    /// the output has determinant 1e+310, past what a double inverts").
+    std::string message;
+};
+
+/// Receives each RenderWarning during render(), on the calling thread (GL as it plans, Cairo
+/// once its last pass is drawn: it may draw the scene again without a node, see
+/// cairo_renderer.h).
+using RenderWarningFn = std::function<void(const RenderWarning&)>;
+
 /// What to render and how.
 struct RenderOptions {
     /// Output size in pixels. Range [1, ∞). Default: 0 (must be set).
@@ -69,6 +88,10 @@ struct RenderOptions {
     /// unscreened frame: GL as a GPU pass, Cairo on the CPU; bands and tiles screen in absolute
     /// device pixels. An invalid one makes render fail with kInvalid. Default: off.
     Halftone halftone;
+    /// Called for each part of the scene left out (RenderWarning); the render still succeeds.
+    /// A node may be reported more than once (GL renders pattern tiles and output tiles
+    /// separately), so a caller printing them removes repeats. Default: empty (discarded).
+    RenderWarningFn on_warning;
     /// Called as a long render advances, with the fraction done in [0, 1]: never decreasing,
     /// and 1 last when the render succeeds. GlRenderer::render_to_png reports after each tile
     /// it encodes; whole-frame renders (Renderer::render) do not call it. Called on the
