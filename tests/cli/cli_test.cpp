@@ -815,9 +815,12 @@ TEST_F(Cli, MessagesNameTheFileAndTheReason) {
     EXPECT_EQ(folder.exit_code, 1);
     EXPECT_EQ(folder.err, "vellum: error: " + nowhere.string() + ": cannot create a file in '" +
                               nowhere.parent_path().string() + "': No such file or directory\n");
+    // -o naming a directory renders into it (a batch of one, as cp does), never over it.
     const RunResult is_dir =
         run("render " + quote(fixture("solid-rect.svg")) + " -o " + quote(dir_.string()));
-    EXPECT_EQ(is_dir.err, "vellum: error: " + dir_.string() + ": is a directory\n");
+    EXPECT_EQ(is_dir.exit_code, 0) << is_dir.err;
+    EXPECT_TRUE(fs::is_directory(dir_));
+    EXPECT_TRUE(fs::is_regular_file(dir_ / "solid-rect.png"));
     EXPECT_EQ(run("compare " + quote(missing) + " " + quote(missing)).err,
               "vellum: error: " + missing + ": No such file or directory\n");
 }

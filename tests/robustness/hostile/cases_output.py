@@ -156,6 +156,20 @@ def cases(ctx):
     fresh_link("loop-a.png", ctx.path("loop-b.png"))
     reader = [sys.executable, "-c", READER, fifo, fifo_dest]
 
+    def png_inside(folder, name):
+        os.makedirs(folder, exist_ok=True)
+        if os.path.exists(os.path.join(folder, name)):
+            os.remove(os.path.join(folder, name))  # each run must write its own
+
+        def check(r):
+            if not os.path.isdir(folder):
+                return f"{folder} is no longer a directory"
+            with open(os.path.join(folder, name), "rb") as f:
+                if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                    return f"no PNG at {folder}/{name}"
+            return None
+        return check
+
     def out(name, path, **kw):
         return Case(name, ["render", doc, "-o", path], output_is_file=False, **kw)
 
@@ -184,7 +198,9 @@ def cases(ctx):
         out("missing-folder", ctx.path("no/such/dir/x.png"),
             error=r"x\.png: cannot create a file in '[^']*no/such/dir': No such file or "
                   r"directory"),
-        out("directory-as-output", ctx.dir, error=r": is a directory\n"),
+        # A directory is never replaced: the PNG goes inside it (a batch of one).
+        out("directory-as-output", ctx.path("outdir"), expect="render",
+            check=png_inside(ctx.path("outdir"), "ok.png")),
         out("file-as-folder", plain + "/x.png", error=r"plain\.txt/x\.png: Not a directory"),
         out("read-only-file-system", "/proc/vellum-hostile.png",
             error=r"/proc/vellum-hostile\.png: cannot create a file in '/proc': "),
