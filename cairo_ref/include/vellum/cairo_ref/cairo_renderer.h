@@ -4,6 +4,8 @@
 
 namespace vellum {
 
+/// Threads: one thread at a time per renderer; separate renderers render at once.
+///
 /// The reference renderer: draws a Scene through Cairo's image backend, setting every
 /// parameter explicitly each time (line width, miter limit, caps, joins, dash, fill rule,
 /// tolerance, antialias) and never relying on Cairo's defaults (docs/architecture.md §4). Strokes

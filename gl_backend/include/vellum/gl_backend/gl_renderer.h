@@ -16,6 +16,10 @@ enum class GlContextKind : std::uint8_t {
 };
 
 /// The OpenGL stencil-then-cover renderer (docs/architecture.md §3).
+///
+/// Threads: one thread at a time per renderer (each call makes its own context current on the
+/// calling thread); separate renderers, each with its own context, render on separate threads
+/// at once (tests/gl_backend/threads_test.cpp).
 class GlRenderer final : public Renderer {
   public:
     /// Creates a context of `kind` and compiles the shaders. Errors: kGl with what failed.

@@ -115,6 +115,8 @@ std::optional<Paint> resolve_paint_units(const Paint& paint, const Rect& bounds)
 
 /// A document ready to render: a size in user units and a root group. A renderer maps the
 /// rectangle [0, width] × [0, height] onto its output through RenderOptions::view.
+/// Threads: a Scene nobody modifies may be rendered by several threads at once (renderers
+/// take it by const reference; its paths, images and fonts are shared immutable objects).
 struct Scene {
     /// The document's size in user units (px). Default: 0 × 0.
     float width = 0.0f;

@@ -83,6 +83,8 @@ struct SvgDocument {
 /// Parses an SVG document. Malformed XML or a malformed root element is an error whose
 /// message reads "FILE:LINE:COL: what". Unsupported elements and bad attribute values that
 /// SVG says to ignore become diagnostics, and the rest renders.
+/// Threads: one call at a time per process (libxml2's external entity loader, which this
+/// replaces during the parse, is process-wide); the documents it returns are independent.
 Result<SvgDocument> parse_svg(std::string_view text, const SvgOptions& options = {});
 
 /// Reads and parses a file ("-" reads stdin; a FIFO or /dev/stdin may be named too) through
