@@ -92,12 +92,17 @@ class Context:
         return p
 
 
-def load_cases(workdir: str, vellum: str, only: Optional[str]) -> List[Case]:
+def load_cases(workdir: str, vellum: str, only: Optional[str],
+               module_only: Optional[str] = None) -> List[Case]:
+    """The cases of every cases_*.py module (or of `module_only`, e.g. "cases_output"), whose
+    names match `only`. Loading a module runs its generators and set-up."""
     cases = []
     for name in sorted(os.listdir(HERE)):
         if not (name.startswith("cases_") and name.endswith(".py")):
             continue
         module = name[:-3]
+        if module_only is not None and module != module_only:
+            continue
         spec = importlib.util.spec_from_file_location(module, os.path.join(HERE, name))
         mod = importlib.util.module_from_spec(spec)
         sys.path.insert(0, HERE)
@@ -217,9 +222,13 @@ def main():
     env["UBSAN_OPTIONS"] = env.get("UBSAN_OPTIONS", "") + ":halt_on_error=1:exitcode=87"
 
     if args.one:
-        # One case in this (fresh) process, so RUSAGE_CHILDREN is that run's own peak.
+        # One case in this (fresh) process, so RUSAGE_CHILDREN is that run's own peak, with
+        # its module's set-up made afresh (cases set up links, FIFOs and files they then check);
+        # only its own module is loaded, so other modules' generators do not run again.
         name, backend = args.one
-        case = next(c for c in load_cases(args.workdir, args.vellum, None) if c.name == name)
+        module = "cases_" + name.split("/", 1)[0]
+        case = next(c for c in load_cases(args.workdir, args.vellum, None, module)
+                    if c.name == name)
         factor = SANITIZED_FACTOR if args.sanitized else 1
         case.time_limit_s *= factor
         r = run_case(case, backend, args.vellum, args.workdir, env, args.sanitized)
