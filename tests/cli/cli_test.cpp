@@ -663,6 +663,11 @@ TEST_F(Cli, BatchMemoryStaysFlatOverManyDocuments) {
     // A soak: ten times the documents must not need more memory. Per-document state (the
     // scene, the image cache, plan buffers) is freed or reused; what the GL context keeps
     // (programs, targets, atlases) is bounded by the largest document, not by the count.
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed memory in its quarantine (up to 256 MiB) before reuse, so
+    // RSS grows with everything ever freed: the release build's run is the measurement.
+    GTEST_SKIP() << "RSS is not meaningful under AddressSanitizer's quarantine";
+#endif
     constexpr int kFew = 150;
     constexpr int kMany = 1500;
     std::string few_list;
