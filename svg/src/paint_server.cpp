@@ -202,7 +202,9 @@ PaintServers::Resolved PaintServers::gradient(const xmlNode* server, const Rect&
     }
     if (const xmlNode* n =
             chains_.with_value(server, "spreadMethod", {"pad", "reflect", "repeat"})) {
-        const std::string_view t = trim(*attr(n, "spreadMethod"));
+        // Held: trim's view must not outlive the attribute's string.
+        const std::string value = *attr(n, "spreadMethod");
+        const std::string_view t = trim(value);
         if (t == "reflect") common.spread = Spread::kReflect;
         if (t == "repeat") common.spread = Spread::kRepeat;
     }
